@@ -1,0 +1,120 @@
+# The one entry point.  Everything generated goes under build/.
+#
+#   make            build common/ as a library and every stage to build/bin/NN_topic
+#   make demo       install what is missing, build, render the gallery (build/gallery/)
+#   make test       build and run every test; ends with "N passed, N failed"
+#   make refs       remake the reference images in tests/ref/
+#   make fuzz       run the NFF reader under libFuzzer (clang) for FUZZ_SECONDS
+#   make clean
+#
+# The stages come from stages/stages.txt (number;topic;title;slide;builds_on).
+# CI=1 turns warnings into errors.
+
+BUILD   := build
+CC      ?= cc
+ifeq ($(origin CC),default)
+CC      := cc
+endif
+CXX     ?= c++
+PKG_CONFIG ?= pkg-config
+SPD_DIR ?= ../shared/spd
+
+PKGS      := stb liblzma
+PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
+PKG_LIBS   := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
+TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags criterion 2>/dev/null)
+TEST_LIBS   := $(shell $(PKG_CONFIG) --libs criterion 2>/dev/null)
+
+OPT      ?= -O2
+WARN     := -Wall -Wextra $(if $(CI),-Werror)
+CPPFLAGS += -Icommon -Istages -D_POSIX_C_SOURCE=200809L -DRT_SCENE_DIR='"$(CURDIR)/scenes"'
+CFLAGS   ?=
+CFLAGS   += -std=c11 $(OPT) -g $(WARN) -MMD -MP $(PKG_CFLAGS)
+LDLIBS   += $(PKG_LIBS) -lpthread -lm
+
+# ---------------------------------------------------------------- stages
+STAGES := $(shell awk -F';' '/^[0-9]/ {print $$1 "_" $$2}' stages/stages.txt)
+stage_num  = $(firstword $(subst _, ,$(1)))
+stage_name = $(filter $(1)_%,$(STAGES))
+# the stage folders whose lessons stage $(1) links: itself and its builds_on
+stage_deps = $(foreach n,$(shell awk -F';' '$$1=="$(call stage_num,$(1))" {print $$5}' stages/stages.txt),$(call stage_name,$(n))) $(1)
+lesson_src = $(filter-out %_test.c %/main.c,$(wildcard stages/$(1)/*.c))
+lesson_obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(call lesson_src,$(1)))
+deps_obj   = $(foreach d,$(call stage_deps,$(1)),$(call lesson_obj,$(d)))
+
+COMMON_SRC := $(wildcard common/*.c)
+COMMON_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(COMMON_SRC))
+LIBCOMMON  := $(BUILD)/lib/libcommon.a
+
+BINS := $(addprefix $(BUILD)/bin/,$(STAGES))
+TOOLS := $(BUILD)/bin/imgdiff
+
+# unit tests: every *_test.c beside a lesson, and tests/unit/*_test.c for common/
+UNIT_TESTS :=
+define stage_rules
+$(BUILD)/bin/$(1): $(BUILD)/obj/stages/$(1)/main.o $(call deps_obj,$(1)) $(LIBCOMMON)
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS) -o $$@ $$^ $$(LDLIBS)
+$(foreach t,$(wildcard stages/$(1)/*_test.c),
+UNIT_TESTS += $(BUILD)/tests/$(1)_$(basename $(notdir $(t)))
+$(BUILD)/tests/$(1)_$(basename $(notdir $(t))): $(patsubst %.c,$(BUILD)/obj/%.o,$(t)) $(call deps_obj,$(1)) $(LIBCOMMON)
+	@mkdir -p $$(@D)
+	$$(CC) $$(CFLAGS) -o $$@ $$^ $$(TEST_LIBS) $$(LDLIBS)
+)
+endef
+$(foreach s,$(STAGES),$(eval $(call stage_rules,$(s))))
+
+COMMON_TESTS := $(patsubst tests/unit/%.c,$(BUILD)/tests/common_%,$(wildcard tests/unit/*_test.c))
+UNIT_TESTS += $(COMMON_TESTS)
+$(BUILD)/tests/common_%: $(BUILD)/obj/tests/unit/%.o $(LIBCOMMON)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(TEST_LIBS) $(LDLIBS)
+
+# ---------------------------------------------------------------- building
+.PHONY: all demo test unit refs gallery fuzz clean deps
+all: $(BINS) $(TOOLS)
+
+$(LIBCOMMON): $(COMMON_OBJ)
+	@mkdir -p $(@D)
+	rm -f $@ && ar rcs $@ $^
+
+$(BUILD)/obj/%_test.o: %_test.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) $(TEST_CFLAGS) -c -o $@ $<
+
+$(BUILD)/obj/%.o: %.c
+	@mkdir -p $(@D)
+	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBCOMMON)
+	@mkdir -p $(@D)
+	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+# ---------------------------------------------------------------- jobs
+deps:
+	@tools/install-deps
+
+demo: deps
+	@$(MAKE) --no-print-directory all
+	@tools/gallery $(BUILD)
+
+unit: $(UNIT_TESTS)
+
+test: all unit
+	@SPD_DIR='$(SPD_DIR)' tests/run $(BUILD) $(UNIT_TESTS)
+
+refs: all
+	@tests/make-refs $(BUILD)
+
+FUZZ_SECONDS ?= 60
+fuzz:
+	@mkdir -p $(BUILD)/fuzz/corpus
+	clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -Icommon -D_POSIX_C_SOURCE=200809L \
+	  $(PKG_CFLAGS) -o $(BUILD)/fuzz/nff_fuzz tools/fuzz_nff.c common/nff.c common/scene.c $(PKG_LIBS) -lm
+	cp -n scenes/*.nff tests/nff/*.nff $(BUILD)/fuzz/corpus/ 2>/dev/null || true
+	$(BUILD)/fuzz/nff_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 $(BUILD)/fuzz/corpus
+
+clean:
+	rm -rf $(BUILD)
+
+-include $(shell find $(BUILD)/obj -name '*.d' 2>/dev/null)

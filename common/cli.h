@@ -1,0 +1,70 @@
+/* cli.h · the command line every stage shares
+ *
+ * Every stage accepts the common options below; a stage adds its own as a
+ * table of cli_option.  `--help` prints the stage's title, usage, the common
+ * and the stage's options, and exits 0.  A usage error prints
+ * "<program>: <message>" and "try '<program> --help'" and exits 2.
+ *
+ *   SCENE            scene file (default: the stage's own scene)
+ *   -o FILE          output image, .png .pfm or .ppm (default: <program>.png)
+ *   -W N, -H N       override the scene's resolution (1 .. 16384)
+ *   --spp N          samples per pixel (default 1)
+ *   --threads N      worker threads (default: all cores)
+ *   --seed N         random seed (default 1)
+ *   --max-depth N    deepest ray in a ray tree, the eye ray being 1
+ *   --stats FILE     JSON counters ("-" for stdout)
+ *   --quiet          no progress bar
+ *   --help
+ *
+ *   cli_parse(argc, argv, program, extra, nextra, out)
+ *        parses into `out` (common options) and each extra option's `dest`.
+ *        Returns normally only on success; exits 0 after --help and 2 on a
+ *        usage error.
+ */
+#ifndef RT_CLI_H
+#define RT_CLI_H
+
+#include <stdbool.h>
+#include <stdint.h>
+
+typedef enum {
+    OPT_FLAG,   /* bool *dest set to true */
+    OPT_INT,    /* int *dest, within [min, max] */
+    OPT_DOUBLE, /* double *dest, finite, within [min, max] */
+    OPT_STRING, /* const char **dest */
+    OPT_CHOICE  /* int *dest = index of the word in choices (NULL-terminated) */
+} cli_type;
+
+typedef struct {
+    const char *name;     /* long name without dashes, e.g. "show" */
+    cli_type type;
+    void *dest;
+    const char *arg;      /* placeholder in --help, e.g. "MODE" */
+    const char *help;     /* one line */
+    const char *const *choices;
+    double min, max;      /* for OPT_INT and OPT_DOUBLE */
+} cli_option;
+
+typedef struct {
+    const char *name;          /* "01_ray_casting" */
+    const char *title;         /* one line for --help */
+    const char *default_scene; /* path used when no SCENE is given */
+} cli_program;
+
+typedef struct {
+    const char *scene;
+    const char *out;
+    int width, height;         /* 0: the scene's resolution */
+    int spp, threads, max_depth;
+    uint64_t seed;
+    const char *stats;         /* NULL: no statistics file */
+    bool quiet;
+} cli_common;
+
+void cli_parse(int argc, char **argv, const cli_program *program, const cli_option *extra, int nextra,
+               cli_common *out);
+
+/* The number of online cores (at least 1). */
+int cli_default_threads(void);
+
+#endif

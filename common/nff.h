@@ -1,0 +1,38 @@
+/* nff.h · reader for Eric Haines' Neutral File Format (NFF)
+ *
+ * Reads the whole format: `v` (from, at, up, angle, hither, resolution lines),
+ * `b`, `l` (with optional colour), `f`, `c`, `s`, `p`, `pp` and `#` comments,
+ * into a `scene` (scene.h).  Tokens are separated by any white space, so a
+ * cone written on one line (as the SPD generators do) or on three (as the
+ * format's description does) reads the same.  Files whose name ends in `.xz`
+ * are decompressed on the fly (liblzma), so the SPD files load as they are.
+ *
+ * Every malformed input is refused with one message "path:line: what is
+ * wrong" written into `err`; nothing is printed, nothing is left allocated
+ * in `out` (it is freed), and the function returns non-zero.  Checked:
+ * unknown keywords, too few or too many numbers, tokens that are not
+ * numbers, NaN or Inf, radii <= 0 (cones: both radii negative mean
+ * inside-out, mixed signs and two zero radii are refused), polygons of fewer
+ * than 3 vertices, zero-length patch normals, degenerate views (from == at,
+ * up parallel to the view direction, angle outside (0, 180)), resolution
+ * <= 0 or above SCENE_MAX_RES, empty or truncated files, missing files, a
+ * file without a `v` block.
+ *
+ *   nff_parse(text, len, name, out, err, errlen)
+ *        parse NFF held in memory; `name` is used in messages (and stored in
+ *        out->path).  Returns 0 on success.
+ *   nff_load(path, out, err, errlen)
+ *        read the file (or `.xz` file) at path and parse it.  Returns 0 on
+ *        success.
+ */
+#ifndef RT_NFF_H
+#define RT_NFF_H
+
+#include <stddef.h>
+
+#include "scene.h"
+
+int nff_parse(const char *text, size_t len, const char *name, scene *out, char *err, size_t errlen);
+int nff_load(const char *path, scene *out, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,122 @@
+/* scene.h · the scene data model shared by every stage
+ *
+ * Plumbing, not a lesson: it holds what a scene file says and nothing a
+ * lesson computes, except the per-primitive `plane` slot that polygon
+ * lessons fill in once before rendering (see polygon_prepare in stage 02).
+ *
+ * Primitives refer to a material by index; polygons and patches refer to a
+ * run of vertices (and, for patches, vertex normals) in the scene's shared
+ * arrays.  Every primitive remembers the line of the file it came from, so a
+ * stage can say `scene.nff:12: cone is introduced in stage 02_intersections`.
+ *
+ *   scene_init(s)                  an empty scene: no view, black background
+ *   scene_free(s)                  releases everything scene_* allocated
+ *   scene_add_material/light/...   append; return the new index, or -1 when
+ *                                  out of memory
+ *   scene_light_color(s, i)        the light's colour; for a light without a
+ *                                  colour NFF's rule: sqrt(L) / (2L) for L lights
+ *   scene_check_kinds(s, allowed, err, n)
+ *                                  0 when every primitive's kind is in the
+ *                                  bit mask `allowed`; otherwise writes
+ *                                  "path:line: <kind> is introduced in stage NN_topic"
+ *   prim_kind_name(k), prim_kind_stage(k)   "cone", "02_intersections"
+ */
+#ifndef RT_SCENE_H
+#define RT_SCENE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "vec3.h"
+
+typedef enum {
+    PRIM_SPHERE,  /* NFF `s` */
+    PRIM_CONE,    /* NFF `c`: cone or cylinder between two capped-off discs (caps are open) */
+    PRIM_POLYGON, /* NFF `p`: planar polygon, 3 or more vertices, convex or not */
+    PRIM_PATCH,   /* NFF `pp`: polygon with a normal at each vertex (smooth shaded) */
+    PRIM_KIND_COUNT
+} prim_kind;
+
+#define PRIM_BIT(k) (1u << (k))
+/* Every kind plain NFF has (stages 02 onwards accept all of them). */
+#define PRIM_NFF_KINDS \
+    (PRIM_BIT(PRIM_SPHERE) | PRIM_BIT(PRIM_CONE) | PRIM_BIT(PRIM_POLYGON) | PRIM_BIT(PRIM_PATCH))
+
+/* NFF `f`: colour r g b, diffuse Kd, specular Ks, Phong exponent Shine,
+ * transmittance T, index of refraction ior. */
+typedef struct {
+    vec3 color;
+    double kd, ks, shine, t, ior;
+} material;
+
+/* NFF `l`: a positional light, optionally coloured. */
+typedef struct {
+    vec3 pos;
+    vec3 color;     /* meaningful only when has_color */
+    bool has_color;
+} light;
+
+/* NFF `v`: the viewpoint.  angle_deg is the horizontal field of view, edge
+ * to edge of the image; the vertical one follows from yres / xres (stage 01's
+ * camera.c derives the lecture's o, f, x, y from this). */
+typedef struct {
+    vec3 from, at, up;
+    double angle_deg; /* in (0, 180) */
+    double hither;    /* near distance along a unit eye ray; >= 0 */
+    int xres, yres;   /* 1 .. SCENE_MAX_RES */
+} view;
+
+#define SCENE_MAX_RES 16384
+
+typedef struct {
+    prim_kind kind;
+    int material; /* index into scene.materials */
+    int line;     /* line of the file where the primitive's keyword stands */
+    union {
+        struct { vec3 center; double radius; } sphere;
+        /* base and apex centres with their radii (one may be 0: a cone);
+         * inside_out when the file gave both radii negative (NFF: only the
+         * inside is visible); radii are stored positive. */
+        struct { vec3 base, apex; double base_r, apex_r; bool inside_out; } cone;
+        /* vertices scene.verts[first .. first+count-1]; for a patch also
+         * scene.normals[first .. first+count-1] (unit length). */
+        struct { int first, count; } poly;
+    } u;
+    /* Filled by a lesson's prepare step (not by the reader): the plane
+     * n.p + c = 0 through a polygon, with unit n, and the axis dropped for
+     * the 2D inside test (the largest component of n). */
+    struct { vec3 n; double c; int drop_axis; bool ready; } plane;
+} primitive;
+
+typedef struct {
+    char path[512];        /* the file the scene came from, for messages */
+    view view;
+    bool has_view;
+    vec3 background;       /* NFF `b` */
+    double ambient;        /* ambient light intensity (white); not in NFF, default 0.1 */
+
+    light *lights;         int nlights, cap_lights;
+    material *materials;   int nmaterials, cap_materials;
+    primitive *prims;      int nprims, cap_prims;
+    vec3 *verts;           /* polygon vertices */
+    vec3 *normals;         /* vertex normals, parallel to verts (zero for `p` vertices) */
+    int nverts, cap_verts;
+} scene;
+
+void scene_init(scene *s);
+void scene_free(scene *s);
+int scene_add_material(scene *s, material m);
+int scene_add_light(scene *s, light l);
+int scene_add_prim(scene *s, primitive p);
+/* Appends one vertex with its normal (pass a zero normal for `p`). */
+int scene_add_vertex(scene *s, vec3 p, vec3 n);
+
+vec3 scene_light_color(const scene *s, int i);
+int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen);
+const char *prim_kind_name(prim_kind k);
+const char *prim_kind_stage(prim_kind k);
+
+/* The bounding box of everything in the scene (empty scene: lo > hi). */
+void scene_bounds(const scene *s, vec3 *lo, vec3 *hi);
+
+#endif

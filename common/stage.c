@@ -1,0 +1,85 @@
+/* stage.c · loading, rendering and saving as every stage does it
+ *
+ * Errors are reported here, once, where they happen; main() only turns the
+ * status into the exit code (1: bad input).
+ */
+#include "stage.h"
+
+#include <stdio.h>
+#include <string.h>
+
+#include "nff.h"
+
+int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s)
+{
+    char err[1024];
+    if (nff_load(opt->scene, s, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (scene_check_kinds(s, allowed_kinds, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        scene_free(s);
+        return 1;
+    }
+    /* -W or -H alone keeps the scene's aspect ratio. */
+    view *v = &s->view;
+    if (opt->width && opt->height) {
+        v->xres = opt->width;
+        v->yres = opt->height;
+    } else if (opt->width) {
+        double h = (double)opt->width * v->yres / v->xres;
+        v->yres = h < 1 ? 1 : h > SCENE_MAX_RES ? SCENE_MAX_RES : (int)(h + 0.5);
+        v->xres = opt->width;
+    } else if (opt->height) {
+        double w = (double)opt->height * v->xres / v->yres;
+        v->xres = w < 1 ? 1 : w > SCENE_MAX_RES ? SCENE_MAX_RES : (int)(w + 0.5);
+        v->yres = opt->height;
+    }
+    return 0;
+}
+
+int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s,
+                 render_result *out)
+{
+    render_job job = {.width = s->view.xres, .height = s->view.yres, .spp = opt->spp,
+                      .threads = opt->threads, .seed = opt->seed, .quiet = opt->quiet,
+                      .sample = sample, .ctx = ctx};
+    switch (render(&job, out)) {
+    case RENDER_OK:
+        return 0;
+    case RENDER_INTERRUPTED:
+        fprintf(stderr, "interrupted: no image written\n");
+        return 1;
+    default:
+        fprintf(stderr, "out of memory for a %d x %d image\n", job.width, job.height);
+        return 1;
+    }
+}
+
+int stage_save(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r)
+{
+    char err[1024], fallback[256];
+    const char *out = opt->out;
+    if (!out) {
+        snprintf(fallback, sizeof fallback, "%s.png", program->name);
+        out = fallback;
+    }
+    if (image_write(&r->mean, out, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (opt->stats) {
+        stats_info info = {.program = program->name, .scene = s->path, .width = r->mean.width,
+                           .height = r->mean.height, .spp = opt->spp, .threads = opt->threads,
+                           .seed = opt->seed, .time_s = r->time_s};
+        if (stats_write_json(&r->st, opt->stats, &info, err, sizeof err) != 0) {
+            fprintf(stderr, "%s\n", err);
+            return 1;
+        }
+    }
+    if (!opt->quiet)
+        fprintf(stderr, "%s: wrote %s (%d x %d, %d spp) in %.2f s\n", program->name, out, r->mean.width,
+                r->mean.height, opt->spp, r->time_s);
+    return 0;
+}

@@ -1,0 +1,32 @@
+/* stage.h · what every stage's main() does around its lesson
+ *
+ * Loading and saving are the same in every stage, so they live here and a
+ * stage's main.c stays a page long: parse options (cli.h), stage_load,
+ * set up the lesson, render() (render.h), stage_save.
+ *
+ *   stage_load(opt, allowed_kinds, s)
+ *        loads opt->scene into s, refuses primitive kinds the stage does not
+ *        know ("path:line: cone is introduced in stage 02_intersections"),
+ *        applies -W/-H (one of them alone keeps the scene's aspect ratio).
+ *        Prints the message and returns 1 on failure, 0 on success.
+ *   stage_render(opt, sample, ctx, s, out)
+ *        runs render() at the scene's (overridden) resolution with the
+ *        common options; prints a message and returns 1 on failure.
+ *   stage_save(program, opt, s, result)
+ *        writes the image (-o) and the statistics (--stats); prints one line
+ *        (image written, time) unless --quiet.  Returns 0, or 1 after
+ *        printing what failed.
+ */
+#ifndef RT_STAGE_H
+#define RT_STAGE_H
+
+#include "cli.h"
+#include "render.h"
+#include "scene.h"
+
+int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s);
+int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s,
+                 render_result *out);
+int stage_save(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r);
+
+#endif

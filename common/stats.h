@@ -1,0 +1,46 @@
+/* stats.h · ray counters, one set per thread, merged, written as JSON
+ *
+ * Counters are plain integers so that their sums do not depend on how the
+ * work was split among threads.  A lesson increments them through the
+ * `stats *` it is handed (never a global), e.g. `st->c[ST_EYE_RAYS]++`.
+ *
+ *   stats_merge(into, from)       adds every counter
+ *   stats_write_json(st, path, info, err, errlen)
+ *        writes the counters and the run's facts (`info`) as one JSON object
+ *        to path ("-" for stdout), atomically like images; 0 on success.
+ */
+#ifndef RT_STATS_H
+#define RT_STATS_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+enum {
+    ST_EYE_RAYS,      /* rays from the camera */
+    ST_EYE_HITS,      /* eye rays that hit an object */
+    ST_REFLECT_RAYS,  /* reflection rays spawned (total internal reflection too) */
+    ST_REFRACT_RAYS,  /* refraction rays spawned */
+    ST_SHADOW_RAYS,   /* rays cast toward lights */
+    ST_SHADOW_HITS,   /* shadow rays blocked */
+    ST_ISECT_TESTS,   /* ray-primitive intersection tests */
+    ST_COUNT
+};
+#define STATS_MAX_DEPTH 64
+
+typedef struct {
+    uint64_t c[ST_COUNT];
+    uint64_t rays_by_depth[STATS_MAX_DEPTH + 1]; /* index = depth; the eye ray is depth 1 */
+} stats;
+
+typedef struct {
+    const char *program, *scene;
+    int width, height, spp, threads;
+    uint64_t seed;
+    double time_s;
+} stats_info;
+
+void stats_merge(stats *into, const stats *from);
+const char *stats_name(int counter); /* "eye_rays", ... */
+int stats_write_json(const stats *st, const char *path, const stats_info *info, char *err, size_t errlen);
+
+#endif

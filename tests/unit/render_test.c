@@ -1,0 +1,78 @@
+/* render_test.c · the pixel loop: coverage, determinism, mean and variance */
+#include <criterion/criterion.h>
+#include <string.h>
+
+#include "render.h"
+
+/* A sample function whose value encodes where it was asked for, plus noise
+ * from the sample's own generator. */
+static vec3 where(const void *ctx, double px, double py, rng *r, stats *st)
+{
+    (void)ctx;
+    st->c[ST_EYE_RAYS]++;
+    return v3(px, py, rng_uniform(r));
+}
+
+static render_job job_for(int w, int h, int spp, int threads)
+{
+    return (render_job){.width = w, .height = h, .spp = spp, .threads = threads, .seed = 7, .quiet = true,
+                        .want_variance = true, .sample = where};
+}
+
+Test(render, one_sample_is_the_pixel_centre)
+{
+    render_job job = job_for(37, 21, 1, 2); /* sizes that are not multiples of the tile */
+    render_result res;
+    cr_assert_eq(render(&job, &res), RENDER_OK);
+    for (int y = 0; y < 21; y++)
+        for (int x = 0; x < 37; x++) {
+            vec3 c = image_get(&res.mean, x, y);
+            cr_assert_float_eq(c.x, x + 0.5, 1e-6, "pixel (%d, %d)", x, y);
+            cr_assert_float_eq(c.y, y + 0.5, 1e-6, "pixel (%d, %d)", x, y);
+        }
+    cr_assert_eq(res.st.c[ST_EYE_RAYS], 37u * 21u);
+    render_result_free(&res);
+}
+
+Test(render, jittered_samples_stay_inside_the_pixel_and_average)
+{
+    render_job job = job_for(8, 8, 64, 2);
+    render_result res;
+    cr_assert_eq(render(&job, &res), RENDER_OK);
+    for (int y = 0; y < 8; y++)
+        for (int x = 0; x < 8; x++) {
+            vec3 c = image_get(&res.mean, x, y);
+            cr_assert(c.x > x && c.x < x + 1 && c.y > y && c.y < y + 1);
+            /* uniform noise: mean 1/2, variance 1/12; with 64 samples the
+             * mean is within 4 standard errors (0.036 * 4) */
+            cr_assert_float_eq(c.z, 0.5, 0.15);
+            cr_assert_float_eq(image_get(&res.variance, x, y).z, 1.0 / 12, 0.04);
+        }
+    cr_assert_eq(res.st.c[ST_EYE_RAYS], 64u * 64u);
+    render_result_free(&res);
+}
+
+Test(render, image_is_bit_identical_for_any_thread_count)
+{
+    render_result a, b;
+    render_job j1 = job_for(53, 40, 3, 1), j5 = job_for(53, 40, 3, 5);
+    cr_assert_eq(render(&j1, &a), RENDER_OK);
+    cr_assert_eq(render(&j5, &b), RENDER_OK);
+    cr_assert(memcmp(a.mean.rgb, b.mean.rgb, sizeof(float) * 3 * 53 * 40) == 0);
+    cr_assert(memcmp(a.variance.rgb, b.variance.rgb, sizeof(float) * 3 * 53 * 40) == 0);
+    cr_assert(memcmp(&a.st, &b.st, sizeof a.st) == 0);
+    render_result_free(&a);
+    render_result_free(&b);
+}
+
+Test(render, seed_changes_the_noise)
+{
+    render_result a, b;
+    render_job j = job_for(16, 16, 2, 2);
+    cr_assert_eq(render(&j, &a), RENDER_OK);
+    j.seed = 8;
+    cr_assert_eq(render(&j, &b), RENDER_OK);
+    cr_assert(memcmp(a.mean.rgb, b.mean.rgb, sizeof(float) * 3 * 16 * 16) != 0);
+    render_result_free(&a);
+    render_result_free(&b);
+}

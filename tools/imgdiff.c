@@ -1,0 +1,182 @@
+/* imgdiff · compare a render with its reference image
+ *
+ * What it does: reads two images (.png, .pfm, .ppm), compares them as 8-bit
+ *               sRGB through imgcmp_compare, prints one line, and can write a
+ *               heat map of the per-pixel error.
+ * Run:          build/bin/imgdiff out.png tests/ref/01.png --tol 2 --heatmap diff.png
+ * Exit:         0 pass, 1 fail or an unreadable image, 2 bad usage.
+ */
+#include <stdbool.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "image.h"
+#include "imgcmp.h"
+
+static const char USAGE[] =
+    "usage: imgdiff A B [--tol N] [--max-frac F] [--heatmap OUT.png] [--quiet]\n";
+static const char HELP[] =
+    "Compare image A with reference B (.png, .pfm or .ppm; sizes must match).\n"
+    "Both are tone mapped to 8-bit sRGB; a pixel differs when a channel is off\n"
+    "by more than the tolerance.  The comparison passes when the fraction of\n"
+    "differing pixels is at most --max-frac.\n"
+    "\n"
+    "  --tol N            tolerance in 8-bit steps, 0..255 (default 2)\n"
+    "  --max-frac F       allowed fraction of differing pixels, 0..1 (default 0)\n"
+    "  --heatmap OUT.png  write the per-pixel error: black equal, blue 1 step .. red >= 64\n"
+    "  --quiet            print nothing; the exit status tells\n"
+    "  --help             this text\n"
+    "\n"
+    "Exit status: 0 pass, 1 fail or unreadable image, 2 usage error.\n";
+
+typedef struct {
+    const char *a, *ref, *heatmap;
+    int tol;
+    double max_frac;
+    bool quiet;
+} options;
+
+static int usage_error(const char *message, const char *arg)
+{
+    fprintf(stderr, "imgdiff: %s%s\n%s", message, arg, USAGE);
+    return 2;
+}
+
+static bool parse_int(const char *s, int lo, int hi, int *out)
+{
+    char *end;
+    long v = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || v < lo || v > hi)
+        return false;
+    *out = (int)v;
+    return true;
+}
+
+static bool parse_frac(const char *s, double *out)
+{
+    char *end;
+    double v = strtod(s, &end);
+    if (end == s || *end != '\0' || !(v >= 0 && v <= 1))
+        return false;
+    *out = v;
+    return true;
+}
+
+/* The value of option `name` at argv[*i], written "--name V" or "--name=V";
+ * NULL when argv[*i] is another argument, or when the value is missing
+ * (then *missing is set). */
+static const char *option_value(int argc, char **argv, int *i, const char *name, bool *missing)
+{
+    size_t n = strlen(name);
+    const char *arg = argv[*i];
+    if (strncmp(arg, name, n) != 0)
+        return NULL;
+    if (arg[n] == '=')
+        return arg + n + 1;
+    if (arg[n] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        *missing = true;
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+/* Options may come before, between or after the two images.  Returns -1 to
+ * go on, otherwise the exit status (0 after --help, 2 on a mistake). */
+static int parse_options(int argc, char **argv, options *opt)
+{
+    int positional = 0;
+    for (int i = 1; i < argc; i++) {
+        const char *arg = argv[i], *value;
+        bool missing = false;
+        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+            fputs(USAGE, stdout);
+            fputs(HELP, stdout);
+            return 0;
+        } else if (strcmp(arg, "--quiet") == 0) {
+            opt->quiet = true;
+        } else if ((value = option_value(argc, argv, &i, "--tol", &missing))) {
+            if (!parse_int(value, 0, 255, &opt->tol))
+                return usage_error("--tol wants a whole number 0..255, not ", value);
+        } else if ((value = option_value(argc, argv, &i, "--max-frac", &missing))) {
+            if (!parse_frac(value, &opt->max_frac))
+                return usage_error("--max-frac wants a number 0..1, not ", value);
+        } else if ((value = option_value(argc, argv, &i, "--heatmap", &missing))) {
+            opt->heatmap = value;
+        } else if (missing) {
+            return usage_error("missing value after ", arg);
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            return usage_error("unknown option ", arg);
+        } else if (positional == 0) {
+            opt->a = arg;
+            positional++;
+        } else if (positional == 1) {
+            opt->ref = arg;
+            positional++;
+        } else {
+            return usage_error("too many images: ", arg);
+        }
+    }
+    if (positional != 2)
+        return usage_error("two images are needed", "");
+    return -1;
+}
+
+static void report(const options *opt, const imgcmp_result *r, const image *a, const image *ref, bool pass)
+{
+    if (opt->quiet)
+        return;
+    if (r->size_mismatch)
+        printf("size mismatch: %s is %d x %d, %s is %d x %d: FAIL\n", opt->a, a->width, a->height, opt->ref,
+               ref->width, ref->height);
+    else
+        printf("differing %ld/%ld pixels (%.3f%%) > tol %d, max diff %d at (%d, %d), rmse %.2f: %s\n",
+               r->differing, r->total, 100 * r->frac_differing, opt->tol, r->max_diff, r->worst_x, r->worst_y,
+               r->rmse, pass ? "PASS" : "FAIL");
+}
+
+static int write_heatmap(const options *opt, const image *a, const image *ref)
+{
+    char err[512];
+    image heat = {0};
+    if (imgcmp_heatmap(a, ref, &heat) != 0) {
+        fprintf(stderr, "%s: cannot make a heat map (sizes differ or out of memory)\n", opt->heatmap);
+        return 1;
+    }
+    int status = image_write(&heat, opt->heatmap, err, sizeof err);
+    if (status != 0)
+        fprintf(stderr, "%s\n", err);
+    image_free(&heat);
+    return status != 0;
+}
+
+int main(int argc, char **argv)
+{
+    /* ---------------------------------------------------------------- Setup */
+    options opt = {.tol = 2, .max_frac = 0};
+    int status = parse_options(argc, argv, &opt);
+    if (status >= 0)
+        return status;
+
+    char err[512];
+    image a = {0}, ref = {0};
+    if (image_read(opt.a, &a, err, sizeof err) != 0 || image_read(opt.ref, &ref, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        image_free(&a);
+        return 1;
+    }
+
+    /* ---------------------------------------------------------------- Compare */
+    imgcmp_result r;
+    bool pass = imgcmp_compare(&a, &ref, opt.tol, opt.max_frac, &r);
+    report(&opt, &r, &a, &ref, pass);
+    if (opt.heatmap && !r.size_mismatch && write_heatmap(&opt, &a, &ref) != 0)
+        pass = false;
+
+    /* ---------------------------------------------------------------- Cleanup */
+    image_free(&a);
+    image_free(&ref);
+    return pass ? 0 : 1;
+}

@@ -72,6 +72,8 @@ $(BUILD)/tests/common_%: $(BUILD)/obj/tests/unit/%.o $(LIBCOMMON)
 
 # ---------------------------------------------------------------- building
 .PHONY: all demo test unit refs gallery fuzz clean deps
+# keep objects that make sees as intermediate (the test objects)
+.SECONDARY:
 all: $(BINS) $(TOOLS)
 
 $(LIBCOMMON): $(COMMON_OBJ)

@@ -7,6 +7,8 @@
  */
 #include "cast.h"
 
+#include "01_ray_casting/sphere.h"
+
 #include <math.h>
 
 bool cast_nearest_sphere(const scene *s, ray r, double t_min, double t_max, double *t, int *prim, stats *st)

@@ -111,7 +111,7 @@ refs: all
 FUZZ_SECONDS ?= 60
 fuzz:
 	@mkdir -p $(BUILD)/fuzz/corpus
-	clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -Icommon -D_POSIX_C_SOURCE=200809L \
+	clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Icommon -D_POSIX_C_SOURCE=200809L \
 	  $(PKG_CFLAGS) -o $(BUILD)/fuzz/nff_fuzz tools/fuzz_nff.c common/nff.c common/scene.c $(PKG_LIBS) -lm
 	cp -n scenes/*.nff tests/nff/*.nff $(BUILD)/fuzz/corpus/ 2>/dev/null || true
 	$(BUILD)/fuzz/nff_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 $(BUILD)/fuzz/corpus

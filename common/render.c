@@ -48,6 +48,9 @@ static void render_pixel(const render_job *job, render_result *out, int x, int y
             py = y + rng_uniform(&r);
         }
         vec3 L = job->sample(job->ctx, px, py, &r, st);
+        /* Counted, not hidden: a NaN means a lesson divided by zero somewhere. */
+        if (!v3_is_finite(L))
+            st->c[ST_NONFINITE]++;
         vec3 delta = v3_sub(L, mean);
         mean = v3_add(mean, v3_scale(delta, 1.0 / (s + 1)));
         m2 = v3_add(m2, v3_mul(delta, v3_sub(L, mean)));

@@ -78,6 +78,9 @@ int stage_save(const cli_program *program, const cli_common *opt, const scene *s
             return 1;
         }
     }
+    if (r->st.c[ST_NONFINITE])
+        fprintf(stderr, "%s: warning: %llu samples were NaN or Inf (a bug: please report the scene)\n",
+                program->name, (unsigned long long)r->st.c[ST_NONFINITE]);
     if (!opt->quiet)
         fprintf(stderr, "%s: wrote %s (%d x %d, %d spp) in %.2f s\n", program->name, out, r->mean.width,
                 r->mean.height, opt->spp, r->time_s);

@@ -18,7 +18,7 @@ static const char *const NAMES[ST_COUNT] = {
     [ST_EYE_RAYS] = "eye_rays",         [ST_EYE_HITS] = "eye_hits",
     [ST_REFLECT_RAYS] = "reflect_rays", [ST_REFRACT_RAYS] = "refract_rays",
     [ST_SHADOW_RAYS] = "shadow_rays",   [ST_SHADOW_HITS] = "shadow_hits",
-    [ST_ISECT_TESTS] = "intersection_tests",
+    [ST_ISECT_TESTS] = "intersection_tests", [ST_NONFINITE] = "nonfinite_samples",
 };
 
 void stats_merge(stats *into, const stats *from)

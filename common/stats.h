@@ -23,6 +23,7 @@ enum {
     ST_SHADOW_RAYS,   /* rays cast toward lights */
     ST_SHADOW_HITS,   /* shadow rays blocked */
     ST_ISECT_TESTS,   /* ray-primitive intersection tests */
+    ST_NONFINITE,     /* samples whose value was NaN or Inf: always a bug to find, never to clamp */
     ST_COUNT
 };
 #define STATS_MAX_DEPTH 64

@@ -76,3 +76,19 @@ Test(render, seed_changes_the_noise)
     render_result_free(&a);
     render_result_free(&b);
 }
+
+static vec3 nan_at_the_origin(const void *ctx, double px, double py, rng *r, stats *st)
+{
+    (void)ctx, (void)r, (void)st;
+    return px < 1 && py < 1 ? v3(0, NAN, 0) : v3(1, 1, 1);
+}
+
+Test(render, nonfinite_samples_are_counted)
+{
+    render_job job = job_for(4, 4, 3, 2);
+    job.sample = nan_at_the_origin;
+    render_result res;
+    cr_assert_eq(render(&job, &res), RENDER_OK);
+    cr_assert_eq(res.st.c[ST_NONFINITE], 3u, "pixel (0, 0): three samples");
+    render_result_free(&res);
+}

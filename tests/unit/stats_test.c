@@ -62,7 +62,8 @@ Test(stats, merge_adds_every_counter_and_depth)
 Test(stats, names_are_the_documented_ones)
 {
     static const char *const names[ST_COUNT] = {"eye_rays",    "eye_hits",    "reflect_rays",      "refract_rays",
-                                                "shadow_rays", "shadow_hits", "intersection_tests"};
+                                                "shadow_rays", "shadow_hits", "intersection_tests",
+                                                "nonfinite_samples"};
     for (int i = 0; i < ST_COUNT; i++)
         cr_assert_str_eq(stats_name(i), names[i]);
     cr_assert_null(stats_name(ST_COUNT));
@@ -95,6 +96,7 @@ Test(stats, json_is_exactly_the_documented_object, .init = make_tmp)
                            "  \"shadow_rays\": 104,\n"
                            "  \"shadow_hits\": 105,\n"
                            "  \"intersection_tests\": 12345678901234,\n"
+                           "  \"nonfinite_samples\": 107,\n"
                            "  \"rays_by_depth\": [3072, 0, 17]\n"
                            "}\n");
     free(text);

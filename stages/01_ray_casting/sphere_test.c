@@ -3,15 +3,10 @@
 #include <math.h>
 
 #include "01_ray_casting/sphere.h"
+#include "testing.h"
 
 #define EPS 1e-12
 #define SENTINEL 42.0 /* what *t holds before a call that must not write it */
-
-static ray make_ray(vec3 o, vec3 d)
-{
-    ray r = {o, d};
-    return r;
-}
 
 Test(sphere, hit_in_front_gives_nearer_root)
 {

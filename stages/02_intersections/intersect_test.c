@@ -5,22 +5,9 @@
 #include <string.h>
 
 #include "02_intersections/intersect.h"
+#include "testing.h"
 
 #define EPS 1e-12
-
-#define assert_vec3_eq(actual, expected)                                                                   \
-    do {                                                                                                   \
-        vec3 a_ = (actual), e_ = (expected);                                                               \
-        cr_assert(fabs(a_.x - e_.x) <= EPS && fabs(a_.y - e_.y) <= EPS && fabs(a_.z - e_.z) <= EPS,        \
-                  "%s: got (%.17g, %.17g, %.17g), expected (%.17g, %.17g, %.17g)", #actual, a_.x, a_.y,   \
-                  a_.z, e_.x, e_.y, e_.z);                                                                 \
-    } while (0)
-
-static ray make_ray(vec3 o, vec3 d)
-{
-    ray r = {o, d};
-    return r;
-}
 
 static scene s;
 static stats st;

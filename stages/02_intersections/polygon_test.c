@@ -4,16 +4,11 @@
 #include <math.h>
 
 #include "02_intersections/polygon.h"
+#include "testing.h"
 
 #define EPS 1e-12
 #define SENTINEL 42.0 /* what *t holds before a call that must not write it */
 #define PI 3.14159265358979323846
-
-static ray make_ray(vec3 o, vec3 d)
-{
-    ray r = {o, d};
-    return r;
-}
 
 /* Shoots from (x, y, 1) down −z onto a polygon in z = 0 (n = (0,0,1),
  * c = 0, drop z): the hit, if any, is at t = 1 and the point (x, y, 0). */

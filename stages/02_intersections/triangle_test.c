@@ -4,15 +4,10 @@
 #include <math.h>
 
 #include "02_intersections/triangle.h"
+#include "testing.h"
 
 #define EPS 1e-12
 #define SENTINEL 42.0 /* what outputs hold before a call that must not write them */
-
-static ray make_ray(vec3 o, vec3 d)
-{
-    ray r = {o, d};
-    return r;
-}
 
 /* The unit right triangle in z = 0: a = 0, b = (1,0,0), c = (0,1,0), so a
  * point (x, y, 0) has β = x, γ = y. */

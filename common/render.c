@@ -43,7 +43,10 @@ static void render_pixel(const render_job *job, render_result *out, int x, int y
     for (int s = 0; s < job->spp; s++) {
         rng r = rng_for_sample(job->seed, x, y, s);
         double px = x + 0.5, py = y + 0.5;
-        if (job->spp > 1) {
+        if (job->corners) {
+            px = x; /* the grid is one larger than the image: (x, y) is a corner */
+            py = y;
+        } else if (job->spp > 1) {
             px = x + rng_uniform(&r);
             py = y + rng_uniform(&r);
         }
@@ -114,7 +117,44 @@ static void wait_for(shared *sh, bool progress, double t0)
     fputc('\n', stderr);
 }
 
+static int render_grid(const render_job *job, render_result *out);
+
+/* SPD corners: render the (W+1) × (H+1) grid of corners as an image of its
+ * own, each corner once, then box-filter it down. */
+static int render_corners(const render_job *job, render_result *out)
+{
+    render_job grid_job = *job;
+    grid_job.width = job->width + 1;
+    grid_job.height = job->height + 1;
+    grid_job.spp = 1;
+    grid_job.want_variance = false;
+    render_result grid;
+    int status = render_grid(&grid_job, &grid);
+    if (status != RENDER_OK)
+        return status;
+    memset(out, 0, sizeof *out);
+    if (image_init(&out->mean, job->width, job->height) != 0) {
+        render_result_free(&grid);
+        return RENDER_NO_MEMORY;
+    }
+    for (int y = 0; y < job->height; y++)
+        for (int x = 0; x < job->width; x++) {
+            vec3 sum = v3_add(v3_add(image_get(&grid.mean, x, y), image_get(&grid.mean, x + 1, y)),
+                              v3_add(image_get(&grid.mean, x, y + 1), image_get(&grid.mean, x + 1, y + 1)));
+            image_set(&out->mean, x, y, v3_scale(sum, 0.25));
+        }
+    out->st = grid.st;
+    out->time_s = grid.time_s;
+    render_result_free(&grid);
+    return RENDER_OK;
+}
+
 int render(const render_job *job, render_result *out)
+{
+    return job->corners ? render_corners(job, out) : render_grid(job, out);
+}
+
+static int render_grid(const render_job *job, render_result *out)
 {
     memset(out, 0, sizeof *out);
     if (image_init(&out->mean, job->width, job->height) != 0 ||

@@ -10,7 +10,10 @@
  *
  * Film positions: with spp == 1 the sample is the pixel centre (i + ½, j + ½),
  * the lecture's one ray per pixel; with spp > 1 each sample is jittered
- * uniformly inside the pixel.  Besides the mean, render() can keep the
+ * uniformly inside the pixel.  With `corners` (Haines' SPD procedure) the eye
+ * rays go through the pixel corners instead: (W+1) × (H+1) rays, each traced
+ * once, and every pixel is the mean of its four corners (spp is ignored).
+ * Besides the mean, render() can keep the
  * per-pixel sample variance (Welford's running update), which the grader's
  * statistical test and adaptive sampling need.
  *
@@ -38,6 +41,7 @@ typedef struct {
     uint64_t seed;
     bool quiet;
     bool want_variance;
+    bool corners;   /* eye rays at pixel corners, four averaged (SPD) */
     render_sample_fn sample;
     const void *ctx;
 } render_job;

@@ -39,12 +39,12 @@ int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s)
     return 0;
 }
 
-int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s,
+int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s, bool corners,
                  render_result *out)
 {
     render_job job = {.width = s->view.xres, .height = s->view.yres, .spp = opt->spp,
                       .threads = opt->threads, .seed = opt->seed, .quiet = opt->quiet,
-                      .sample = sample, .ctx = ctx};
+                      .corners = corners, .sample = sample, .ctx = ctx};
     switch (render(&job, out)) {
     case RENDER_OK:
         return 0;
@@ -85,4 +85,11 @@ int stage_save(const cli_program *program, const cli_common *opt, const scene *s
         fprintf(stderr, "%s: wrote %s (%d x %d, %d spp) in %.2f s\n", program->name, out, r->mean.width,
                 r->mean.height, opt->spp, r->time_s);
     return 0;
+}
+
+int stage_fail(scene *s, const char *message)
+{
+    fprintf(stderr, "%s: %s\n", s->path, message);
+    scene_free(s);
+    return 1;
 }

@@ -9,13 +9,17 @@
  *        know ("path:line: cone is introduced in stage 02_intersections"),
  *        applies -W/-H (one of them alone keeps the scene's aspect ratio).
  *        Prints the message and returns 1 on failure, 0 on success.
- *   stage_render(opt, sample, ctx, s, out)
+ *   stage_render(opt, sample, ctx, s, corners, out)
  *        runs render() at the scene's (overridden) resolution with the
- *        common options; prints a message and returns 1 on failure.
+ *        common options (corners: SPD eye rays at pixel corners); prints a
+ *        message and returns 1 on failure.
  *   stage_save(program, opt, s, result)
  *        writes the image (-o) and the statistics (--stats); prints one line
  *        (image written, time) unless --quiet.  Returns 0, or 1 after
  *        printing what failed.
+ *   stage_fail(s, message)
+ *        for a scene a lesson cannot use: prints "path: message", frees s,
+ *        returns 1.
  */
 #ifndef RT_STAGE_H
 #define RT_STAGE_H
@@ -25,8 +29,10 @@
 #include "scene.h"
 
 int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s);
-int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s,
+int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s, bool corners,
                  render_result *out);
 int stage_save(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r);
+/* Prints "path: message", frees the scene and returns 1 (bad input). */
+int stage_fail(scene *s, const char *message);
 
 #endif

@@ -27,6 +27,8 @@ void stats_merge(stats *into, const stats *from)
         into->c[i] += from->c[i];
     for (int d = 0; d <= STATS_MAX_DEPTH; d++)
         into->rays_by_depth[d] += from->rays_by_depth[d];
+    for (int n = 0; n <= STATS_TREE_BINS; n++)
+        into->tree_sizes[n] += from->tree_sizes[n];
 }
 
 const char *stats_name(int counter)
@@ -71,16 +73,16 @@ static void put_number(FILE *fp, double v)
         fputs("null", fp);
 }
 
-/* Depth 1 (the eye ray) up to the deepest depth that saw a ray. */
-static void put_depths(FILE *fp, const stats *st)
+/* Entries 1 .. n of a histogram, up to the last non-zero one. */
+static void put_histogram(FILE *fp, const uint64_t *h, int n)
 {
-    int deepest = 0;
-    for (int d = 1; d <= STATS_MAX_DEPTH; d++)
-        if (st->rays_by_depth[d])
-            deepest = d;
+    int last = 0;
+    for (int d = 1; d <= n; d++)
+        if (h[d])
+            last = d;
     fputc('[', fp);
-    for (int d = 1; d <= deepest; d++)
-        fprintf(fp, "%s%" PRIu64, d > 1 ? ", " : "", st->rays_by_depth[d]);
+    for (int d = 1; d <= last; d++)
+        fprintf(fp, "%s%" PRIu64, d > 1 ? ", " : "", h[d]);
     fputc(']', fp);
 }
 
@@ -97,7 +99,9 @@ static void put_json(FILE *fp, const stats *st, const stats_info *info)
     for (int i = 0; i < ST_COUNT; i++)
         fprintf(fp, ",\n  \"%s\": %" PRIu64, NAMES[i], st->c[i]);
     fputs(",\n  \"rays_by_depth\": ", fp);
-    put_depths(fp, st);
+    put_histogram(fp, st->rays_by_depth, STATS_MAX_DEPTH);
+    fputs(",\n  \"tree_sizes\": ", fp);
+    put_histogram(fp, st->tree_sizes, STATS_TREE_BINS);
     fputs("\n}\n", fp);
 }
 

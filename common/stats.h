@@ -27,10 +27,15 @@ enum {
     ST_COUNT
 };
 #define STATS_MAX_DEPTH 64
+#define STATS_TREE_BINS 64 /* tree sizes 1 .. 63 rays, and one bin for 64 or more */
 
 typedef struct {
     uint64_t c[ST_COUNT];
     uint64_t rays_by_depth[STATS_MAX_DEPTH + 1]; /* index = depth; the eye ray is depth 1 */
+    /* ray trees by size: tree_sizes[n] pixels (samples) whose tree had n
+     * rays, n = 1 .. STATS_TREE_BINS - 1, the last bin holding the larger
+     * ones; filled by the stages that keep it (06_ray_tree) */
+    uint64_t tree_sizes[STATS_TREE_BINS + 1];
 } stats;
 
 typedef struct {

@@ -3,8 +3,6 @@
  * Complexity: ★☆☆☆
  * Shows:      the lecture's camera (o, f, x, y) and the nearest-hit rule
  */
-#include <stdio.h>
-
 #include "01_ray_casting/cast.h"
 #include "stage.h"
 
@@ -19,15 +17,12 @@ int main(int argc, char **argv)
     if (stage_load(&opt, PRIM_BIT(PRIM_SPHERE), &s) != 0)
         return 1;
     cast_scene cs = {.s = &s};
-    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &cs.cam)) {
-        fprintf(stderr, "%s: the view is degenerate\n", s.path);
-        scene_free(&s);
-        return 1;
-    }
+    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &cs.cam))
+        return stage_fail(&s, "the view is degenerate");
 
     /* --------------------------------------------------------------- Loop */
     render_result result;
-    int status = stage_render(&opt, cast_sample, &cs, &s, &result);
+    int status = stage_render(&opt, cast_sample, &cs, &s, false, &result);
 
     /* ------------------------------------------------------------ Cleanup */
     if (status == 0) {

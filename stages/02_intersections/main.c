@@ -4,8 +4,6 @@
  * Shows:      planes, spheres, triangles, polygons (convex or not), cones and
  *             cylinders, smooth patches; the nearest hit over all of them
  */
-#include <stdio.h>
-
 #include "02_intersections/intersect.h"
 #include "02_intersections/show.h"
 #include "stage.h"
@@ -26,16 +24,13 @@ int main(int argc, char **argv)
     if (stage_load(&opt, PRIM_NFF_KINDS, &s) != 0)
         return 1;
     show_scene ss = {.s = &s, .mode = (show_mode)show};
-    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &ss.cam)) {
-        fprintf(stderr, "%s: the view is degenerate\n", s.path);
-        scene_free(&s);
-        return 1;
-    }
+    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &ss.cam))
+        return stage_fail(&s, "the view is degenerate");
     intersect_prepare(&s);
 
     /* --------------------------------------------------------------- Loop */
     render_result result;
-    int status = stage_render(&opt, show_sample, &ss, &s, &result);
+    int status = stage_render(&opt, show_sample, &ss, &s, false, &result);
 
     /* ------------------------------------------------------------ Cleanup */
     if (status == 0) {

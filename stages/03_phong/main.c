@@ -3,8 +3,6 @@
  * Complexity: ★★☆☆
  * Shows:      ambient + diffuse + specular at every visible point
  */
-#include <stdio.h>
-
 #include "02_intersections/intersect.h"
 #include "03_phong/phong.h"
 #include "stage.h"
@@ -26,16 +24,13 @@ int main(int argc, char **argv)
     if (ambient >= 0)
         s.ambient = ambient;
     phong_scene ps = {.s = &s};
-    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &ps.cam)) {
-        fprintf(stderr, "%s: the view is degenerate\n", s.path);
-        scene_free(&s);
-        return 1;
-    }
+    if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &ps.cam))
+        return stage_fail(&s, "the view is degenerate");
     intersect_prepare(&s);
 
     /* --------------------------------------------------------------- Loop */
     render_result result;
-    int status = stage_render(&opt, phong_sample, &ps, &s, &result);
+    int status = stage_render(&opt, phong_sample, &ps, &s, false, &result);
 
     /* ------------------------------------------------------------ Cleanup */
     if (status == 0) {

@@ -92,3 +92,22 @@ Test(render, nonfinite_samples_are_counted)
     cr_assert_eq(res.st.c[ST_NONFINITE], 3u, "pixel (0, 0): three samples");
     render_result_free(&res);
 }
+
+Test(render, corners_trace_each_corner_once_and_average_four)
+{
+    render_job job = job_for(5, 3, 9, 2); /* spp is ignored with corners */
+    job.corners = true;
+    render_result res;
+    cr_assert_eq(render(&job, &res), RENDER_OK);
+    cr_assert_eq(res.st.c[ST_EYE_RAYS], 6u * 4u, "(W+1) x (H+1) eye rays");
+    cr_assert_eq(res.mean.width, 5);
+    cr_assert_eq(res.mean.height, 3);
+    for (int y = 0; y < 3; y++)
+        for (int x = 0; x < 5; x++) {
+            /* corners x, x+1 average to the centre x + 0.5 */
+            vec3 c = image_get(&res.mean, x, y);
+            cr_assert_float_eq(c.x, x + 0.5, 1e-6);
+            cr_assert_float_eq(c.y, y + 0.5, 1e-6);
+        }
+    render_result_free(&res);
+}

@@ -79,6 +79,7 @@ Test(stats, json_is_exactly_the_documented_object, .init = make_tmp)
     st.rays_by_depth[1] = 3072;
     st.rays_by_depth[2] = 0;
     st.rays_by_depth[3] = 17;
+    st.tree_sizes[3] = 5;
     char *text = write_and_read(&st, &INFO, TMP "/stats.json");
     cr_assert_str_eq(text, "{\n"
                            "  \"program\": \"03_phong\",\n"
@@ -97,7 +98,8 @@ Test(stats, json_is_exactly_the_documented_object, .init = make_tmp)
                            "  \"shadow_hits\": 105,\n"
                            "  \"intersection_tests\": 12345678901234,\n"
                            "  \"nonfinite_samples\": 107,\n"
-                           "  \"rays_by_depth\": [3072, 0, 17]\n"
+                           "  \"rays_by_depth\": [3072, 0, 17],\n"
+                           "  \"tree_sizes\": [0, 0, 5]\n"
                            "}\n");
     free(text);
 }

@@ -26,7 +26,7 @@ TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags criterion 2>/dev/null)
 TEST_LIBS   := $(shell $(PKG_CONFIG) --libs criterion 2>/dev/null)
 
 OPT      ?= -O2
-WARN     := -Wall -Wextra $(if $(CI),-Werror)
+WARN     := -Wall -Wextra $(if $(CI),-Werror) $(EXTRA_WARN)
 CPPFLAGS += -Icommon -Istages -D_POSIX_C_SOURCE=200809L -DRT_SCENE_DIR='"$(CURDIR)/scenes"'
 CFLAGS   ?=
 CFLAGS   += -std=c11 $(OPT) -g $(WARN) -MMD -MP $(PKG_CFLAGS)
@@ -38,7 +38,10 @@ stage_num  = $(firstword $(subst _, ,$(1)))
 stage_name = $(filter $(1)_%,$(STAGES))
 # the stage folders whose lessons stage $(1) links: itself and its builds_on
 stage_deps = $(foreach n,$(shell awk -F';' '$$1=="$(call stage_num,$(1))" {print $$5}' stages/stages.txt),$(call stage_name,$(n))) $(1)
-lesson_src = $(filter-out %_test.c %/main.c,$(wildcard stages/$(1)/*.c))
+# where a stage's sources are: stages/NN_topic, or SRCDIR_NN_topic=DIR (an
+# exercise or a submission being graded, built against the other stages' solutions)
+srcdir     = $(or $(SRCDIR_$(1)),stages/$(1))
+lesson_src = $(filter-out %_test.c %/main.c,$(wildcard $(call srcdir,$(1))/*.c))
 lesson_obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(call lesson_src,$(1)))
 deps_obj   = $(foreach d,$(call stage_deps,$(1)),$(call lesson_obj,$(d)))
 
@@ -52,10 +55,10 @@ TOOLS := $(BUILD)/bin/imgdiff
 # unit tests: every *_test.c beside a lesson, and tests/unit/*_test.c for common/
 UNIT_TESTS :=
 define stage_rules
-$(BUILD)/bin/$(1): $(BUILD)/obj/stages/$(1)/main.o $(call deps_obj,$(1)) $(LIBCOMMON)
+$(BUILD)/bin/$(1): $(BUILD)/obj/$(call srcdir,$(1))/main.o $(call deps_obj,$(1)) $(LIBCOMMON)
 	@mkdir -p $$(@D)
 	$$(CC) $$(CFLAGS) -o $$@ $$^ $$(LDLIBS)
-$(foreach t,$(wildcard stages/$(1)/*_test.c),
+$(foreach t,$(wildcard $(call srcdir,$(1))/*_test.c),
 UNIT_TESTS += $(BUILD)/tests/$(1)_$(basename $(notdir $(t)))
 $(BUILD)/tests/$(1)_$(basename $(notdir $(t))): $(patsubst %.c,$(BUILD)/obj/%.o,$(t)) $(call deps_obj,$(1)) $(LIBCOMMON)
 	@mkdir -p $$(@D)
@@ -91,6 +94,28 @@ $(BUILD)/obj/%.o: %.c
 $(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBCOMMON)
 	@mkdir -p $(@D)
 	$(CC) $(CFLAGS) -o $@ $^ $(LDLIBS)
+
+# ---------------------------------------------------------------- exercises
+# make exercise EX=NN        build exercises/NN_topic into build/ex/NN (other stages: solutions)
+# make exercise-test EX=NN   run the lesson's unit tests on it
+EX_STAGE = $(call stage_name,$(EX))
+# stubs leave parameters and variables unused; a student's warnings are not errors
+EX_WARN  = -Wno-unused-parameter -Wno-unused-variable -Wno-unused-but-set-variable -Wno-unused-function
+EX_MAKE  = $(MAKE) --no-print-directory BUILD=$(BUILD)/ex/$(EX) SRCDIR_$(EX_STAGE)=exercises/$(EX_STAGE) \
+           CI= EXTRA_WARN='$(EX_WARN)'
+
+.PHONY: exercise exercise-test exercises
+exercise:
+	@test -n "$(EX_STAGE)" || { echo "usage: make exercise EX=NN (one of: $(STAGES))" >&2; exit 2; }
+	@$(EX_MAKE) $(BUILD)/ex/$(EX)/bin/$(EX_STAGE)
+exercise-test:
+	@test -n "$(EX_STAGE)" || { echo "usage: make exercise-test EX=NN (one of: $(STAGES))" >&2; exit 2; }
+	@$(EX_MAKE) ex-unit-$(EX_STAGE)
+ex-unit-%:
+	@status=0; for t in $(filter $(BUILD)/tests/$*_%,$(UNIT_TESTS)); do \
+	    echo "== $$t"; $(MAKE) --no-print-directory $$t >/dev/null && $$t || status=1; done; exit $$status
+exercises:
+	tools/make-exercises
 
 # ---------------------------------------------------------------- jobs
 deps:

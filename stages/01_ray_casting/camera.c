@@ -27,13 +27,14 @@ bool camera_from_view(const view *v, int xres, int yres, camera *out)
     double right_len = v3_length(right);
     if (!(right_len > 1e-12 * v3_length(v->up)))
         return false; /* up is parallel to the view direction */
+    double half_width, half_height;
     /* BEGIN SOLUTION 1.1: the viewing window's half-width and half-height */
-    double half_width = tan(v->angle_deg * PI / 360.0);
-    double half_height = half_width * (double)yres / (double)xres;
+    half_width = tan(v->angle_deg * PI / 360.0);
+    half_height = half_width * (double)yres / (double)xres;
+    /* END SOLUTION, stub: half_width = half_height = 1; */
     vec3 x = v3_scale(right, half_width / right_len);
     /* y: down the window, so that image rows count from the top. */
     vec3 y = v3_scale(v3_normalize(v3_cross(f, x)), half_height);
-    /* END SOLUTION */
 
     out->o = v->from;
     out->f = f;
@@ -55,5 +56,5 @@ ray camera_ray(const camera *c, double px, double py)
     vec3 d = v3_add(c->f, v3_add(v3_scale(c->x, sx), v3_scale(c->y, sy)));
     ray r = {c->o, v3_normalize(d)};
     return r;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return (ray){c->o, c->f}; */
 }

@@ -36,7 +36,7 @@ bool sphere_intersect(vec3 center, double radius, ray r, double t_min, double t_
         return true;
     }
     return false;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 }
 
 vec3 sphere_normal(vec3 center, double radius, vec3 p)

@@ -56,7 +56,7 @@ bool cone_intersect(vec3 base, double base_r, vec3 apex, double apex_r, ray r, d
         roots[0] = t0 < t1 ? t0 : t1;
         roots[1] = t0 < t1 ? t1 : t0;
     }
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 
     /* The nearer root in (t_min, t_max) whose point lies between the discs;
      * a ray that starts inside, or passes the open end, hits the far wall.
@@ -70,7 +70,7 @@ bool cone_intersect(vec3 base, double base_r, vec3 apex, double apex_r, ray r, d
         }
     }
     return false;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 }
 
 vec3 cone_normal(vec3 base, double base_r, vec3 apex, double apex_r, vec3 p)
@@ -89,5 +89,5 @@ vec3 cone_normal(vec3 base, double base_r, vec3 apex, double apex_r, vec3 p)
     /* BEGIN SOLUTION 2.9: the outward normal of the wall */
     vec3 n = v3_add(v3_scale(radial, 1.0 / radial_len), v3_scale(e, (base_r - apex_r) / ee));
     return v3_normalize(n);
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return v3(0, 0, 0); */
 }

@@ -62,7 +62,7 @@ static vec3 interpolate_normal(vec3 n0, vec3 n1, vec3 n2, double beta, double ga
 {
     /* BEGIN SOLUTION 2.10: the vertex normals weighted by the barycentric coordinates */
     return v3_add(v3_scale(n0, 1 - beta - gamma), v3_add(v3_scale(n1, beta), v3_scale(n2, gamma)));
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return n0; */
 }
 
 /* The shading normal of a patch at its point p.  A triangle brings its
@@ -160,5 +160,5 @@ bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st)
     }
     st->c[ST_ISECT_TESTS] += (uint64_t)s->nprims;
     return false;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 }

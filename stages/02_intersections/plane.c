@@ -22,5 +22,5 @@ bool plane_intersect(vec3 n, double c, ray r, double t_min, double t_max, double
         return false;
     *t = t_hit;
     return true;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 }

@@ -29,18 +29,21 @@ vec3 phong_ambient(const scene *s, const material *m)
 
 vec3 phong_light(const material *m, vec3 ns, vec3 v, vec3 l, vec3 light_color)
 {
-    /* BEGIN SOLUTION 3.1: Lambert's diffuse term */
     double n_dot_l = v3_dot(ns, l);
     if (n_dot_l <= 0)
         return v3(0, 0, 0); /* the light is behind the surface */
-    vec3 diffuse = v3_scale(m->color, m->kd * n_dot_l);
+    vec3 diffuse = v3(0, 0, 0);
+    double specular = 0;
+
+    /* BEGIN SOLUTION 3.1: Lambert's diffuse term */
+    diffuse = v3_scale(m->color, m->kd * n_dot_l);
     /* END SOLUTION */
 
     /* BEGIN SOLUTION 3.2: Phong's specular term with the reflected light direction */
     /* R = 2 (N·L) N − L is L mirrored about the normal. */
     vec3 R = v3_sub(v3_scale(ns, 2 * n_dot_l), l);
     double r_dot_v = v3_dot(R, v);
-    double specular = r_dot_v > 0 ? m->ks * pow(r_dot_v, m->shine) : 0;
+    specular = r_dot_v > 0 ? m->ks * pow(r_dot_v, m->shine) : 0;
     /* END SOLUTION */
 
     /* Highlights take the light's colour, not the surface's (NFF's Ks is grey). */

@@ -49,13 +49,16 @@ COMMON_SRC := $(wildcard common/*.c)
 COMMON_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(COMMON_SRC))
 LIBCOMMON  := $(BUILD)/lib/libcommon.a
 
-BINS := $(addprefix $(BUILD)/bin/,$(STAGES))
+# BINDIR puts the stage programs elsewhere (the grader builds each submission's
+# own, sharing every other object with the main build)
+stage_bin = $(or $(BINDIR),$(BUILD)/bin)/$(1)
+BINS := $(foreach s,$(STAGES),$(call stage_bin,$(s)))
 TOOLS := $(BUILD)/bin/imgdiff
 
 # unit tests: every *_test.c beside a lesson, and tests/unit/*_test.c for common/
 UNIT_TESTS :=
 define stage_rules
-$(BUILD)/bin/$(1): $(BUILD)/obj/$(call srcdir,$(1))/main.o $(call deps_obj,$(1)) $(LIBCOMMON)
+$(call stage_bin,$(1)): $(BUILD)/obj/$(call srcdir,$(1))/main.o $(call deps_obj,$(1)) $(LIBCOMMON)
 	@mkdir -p $$(@D)
 	$$(CC) $$(CFLAGS) -o $$@ $$^ $$(LDLIBS)
 $(foreach t,$(wildcard $(call srcdir,$(1))/*_test.c),
@@ -116,6 +119,12 @@ ex-unit-%:
 	    echo "== $$t"; $(MAKE) --no-print-directory $$t >/dev/null && $$t || status=1; done; exit $$status
 exercises:
 	tools/make-exercises
+
+# make grade EX=NN [SRC=lesson.c or folder]: the auto-grader (tools/grade)
+.PHONY: grade
+grade:
+	@test -n "$(EX)" || { echo "usage: make grade EX=NN [SRC=path/to/lesson.c]" >&2; exit 2; }
+	@BUILD=$(BUILD) tools/grade $(EX) $(SRC)
 
 # ---------------------------------------------------------------- jobs
 deps:

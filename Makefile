@@ -11,6 +11,9 @@
 # CI=1 turns warnings into errors.
 
 BUILD   := build
+# `make` alone builds everything: without this the first rule the stage loop
+# below defines (build/bin/01_ray_casting) would be the default goal.
+.DEFAULT_GOAL := all
 CC      ?= cc
 ifeq ($(origin CC),default)
 CC      := cc
@@ -29,7 +32,9 @@ OPT      ?= -O2
 WARN     := -Wall -Wextra $(if $(CI),-Werror) $(EXTRA_WARN)
 CPPFLAGS += -Icommon -Istages -D_POSIX_C_SOURCE=200809L -DRT_SCENE_DIR='"$(CURDIR)/scenes"'
 CFLAGS   ?=
-CFLAGS   += -std=c11 $(OPT) -g $(WARN) -MMD -MP $(PKG_CFLAGS)
+# -ffp-contract=off: no fused multiply-adds, so the last bit of a hit point
+# (and the shadow-acne figure built on it) is the same on every platform
+CFLAGS   += -std=c11 $(OPT) -g $(WARN) -ffp-contract=off -MMD -MP $(PKG_CFLAGS)
 LDLIBS   += $(PKG_LIBS) -lpthread -lm
 
 # ---------------------------------------------------------------- stages

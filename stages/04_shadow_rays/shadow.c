@@ -61,7 +61,7 @@ double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, cons
         t_from = h.t;
     }
     return passed;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return 1; */
 }
 
 vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, stats *st)
@@ -85,7 +85,7 @@ vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, sta
         double visible = shadow_transmittance(s, h->p, n, s->lights[i].pos, o, st);
         if (visible > 0)
             color = v3_add(color, v3_scale(phong_light(m, ns, v, l, scene_light_color(s, i)), visible));
-        /* END SOLUTION */
+        /* END SOLUTION, stub: color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i))); */
     }
     return color;
 }

@@ -13,7 +13,7 @@ vec3 optics_reflect(vec3 d, vec3 n)
 {
     /* BEGIN SOLUTION 5.1: the reflected direction */
     return v3_sub(d, v3_scale(n, 2 * v3_dot(d, n)));
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return d; */
 }
 
 bool optics_refract(vec3 d, vec3 n, double eta, vec3 *t)
@@ -26,5 +26,5 @@ bool optics_refract(vec3 d, vec3 n, double eta, vec3 *t)
     double cos_t = sqrt(1 - sin2_t);
     *t = v3_add(v3_scale(d, eta), v3_scale(n, eta * cos_i - cos_t));
     return true;
-    /* END SOLUTION */
+    /* END SOLUTION, stub: return false; */
 }

@@ -58,7 +58,7 @@ LIBCOMMON  := $(BUILD)/lib/libcommon.a
 # own, sharing every other object with the main build)
 stage_bin = $(or $(BINDIR),$(BUILD)/bin)/$(1)
 BINS := $(foreach s,$(STAGES),$(call stage_bin,$(s)))
-TOOLS := $(BUILD)/bin/imgdiff
+TOOLS := $(BUILD)/bin/imgdiff $(BUILD)/bin/imgztest
 
 # unit tests: every *_test.c beside a lesson, and tests/unit/*_test.c for common/
 UNIT_TESTS :=

@@ -1,0 +1,63 @@
+/* Stage 02 · Intersections: the cone and the cylinder
+ *
+ * Teaches:   in the cone's own frame the wall is a quadric, x² + y² = r(h)²;
+ *            its quadratic gives the infinite cone, the axial coordinate
+ *            trims it to the piece between base and apex
+ * Slides:    "Computing Intersections", "Ray-Cylinder Intersection",
+ *            "Ray-Cone Intersection"
+ * Builds on: nothing (common/vec3.h); the quadratic as in 01's sphere.c
+ * New:       cone_intersect(), cone_normal()
+ */
+#include "cone.h"
+
+#include <math.h>
+
+bool cone_intersect(vec3 base, double base_r, vec3 apex, double apex_r, ray r, double t_min, double t_max,
+                    double *t)
+{
+    /* The cone's frame: the axis e runs from base to apex; a point p has the
+     * axial coordinate h = (p − base)·e / |e|² (0 at the base disc, 1 at the
+     * apex disc) and the radial part (p − base) − h e, perpendicular to the
+     * axis: its squared length is x² + y² in a frame whose z is the axis.
+     * Along the ray, with q = o − base, h(t) = qh + t dh. */
+    vec3 e = v3_sub(apex, base);
+    double ee = v3_dot(e, e);
+    if (!(ee > 0))
+        return false; /* no axis, no cone */
+    vec3 q = v3_sub(r.o, base);
+    double qh = v3_dot(q, e) / ee, dh = v3_dot(r.d, e) / ee;
+    double roots[2];
+
+    /* The wall: |radial part|² = r(h)², the radius r(h) = base_r +
+     * (apex_r − base_r) h changing linearly along the axis.  Along the ray
+     * the radial part is q⊥ + t d⊥ (q⊥ = q − qh e, d⊥ = d − dh e) and the
+     * radius R0 + t Rd, so the wall is where a t² + 2 b t + c = 0 with
+     *   a = d⊥·d⊥ − Rd²,  b = q⊥·d⊥ − R0 Rd,  c = q⊥·q⊥ − R0².
+     * For a cone a may be negative (a ray steeper than the wall crosses both
+     * nappes of the double cone) or 0 (a ray parallel to the wall: one root). */
+    /* TODO 2.7: the quadratic of the infinite cone in the cone's frame */
+    return false;
+
+    /* The nearer root in (t_min, t_max) whose point lies between the discs;
+     * a ray that starts inside, or passes the open end, hits the far wall.
+     * 0 ≤ h ≤ 1 also rejects the other nappe, which lies beyond the tip. */
+    /* TODO 2.8: keep roots between base and apex, nearer first */
+    return false;
+}
+
+vec3 cone_normal(vec3 base, double base_r, vec3 apex, double apex_r, vec3 p)
+{
+    /* The gradient of |radial part|² − r(h)²: the unit radial direction tilted
+     * along the axis by the wall's slope, u + (base_r − apex_r)/L · e/L (a
+     * cylinder's normal is purely radial; a cone narrowing toward the apex
+     * leans toward it). */
+    vec3 e = v3_sub(apex, base);
+    double ee = v3_dot(e, e);
+    vec3 bp = v3_sub(p, base);
+    vec3 radial = v3_sub(bp, v3_scale(e, v3_dot(bp, e) / ee));
+    double radial_len = v3_length(radial);
+    if (!(radial_len > 0)) /* the tip of a true cone: the axis, pointing out of the tip */
+        return v3_scale(e, (base_r > apex_r ? 1.0 : -1.0) / sqrt(ee));
+    /* TODO 2.9: the outward normal of the wall */
+    return v3(0, 0, 0);
+}

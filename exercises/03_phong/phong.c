@@ -1,0 +1,69 @@
+/* Stage 03 · Phong illumination
+ *
+ * Teaches:   local illumination: ambient + diffuse (Lambert) + specular (Phong)
+ * Slides:    "Phong Illumination Model"
+ * Builds on: 01_ray_casting (camera_ray), 02_intersections (intersect_nearest)
+ * New:       phong_facing(), phong_ambient(), phong_light(), phong_shade(), phong_sample()
+ */
+#include "phong.h"
+
+#include <math.h>
+
+#include "02_intersections/intersect.h"
+
+void phong_facing(const hit *h, ray r, vec3 *n, vec3 *ns)
+{
+    /* Surfaces are two-sided: if the ray arrives from behind the geometric
+     * normal, the viewer sees the back, so both normals turn around. */
+    bool back = v3_dot(h->n, r.d) > 0;
+    *n = back ? v3_neg(h->n) : h->n;
+    *ns = back ? v3_neg(h->ns) : h->ns;
+}
+
+vec3 phong_ambient(const scene *s, const material *m)
+{
+    /* The ambient term stands in for all the light that arrives indirectly;
+     * it is the only light a point in full shadow gets. */
+    return v3_scale(m->color, s->ambient * m->kd);
+}
+
+vec3 phong_light(const material *m, vec3 ns, vec3 v, vec3 l, vec3 light_color)
+{
+    double n_dot_l = v3_dot(ns, l);
+    if (n_dot_l <= 0)
+        return v3(0, 0, 0); /* the light is behind the surface */
+    vec3 diffuse = v3(0, 0, 0);
+    double specular = 0;
+
+    /* TODO 3.1: Lambert's diffuse term */
+
+    /* TODO 3.2: Phong's specular term with the reflected light direction */
+
+    /* Highlights take the light's colour, not the surface's (NFF's Ks is grey). */
+    return v3_mul(light_color, v3_add(diffuse, v3(specular, specular, specular)));
+}
+
+vec3 phong_shade(const scene *s, const hit *h, ray r)
+{
+    const material *m = &s->materials[s->prims[h->prim].material];
+    vec3 n, ns;
+    phong_facing(h, r, &n, &ns);
+    vec3 v = v3_neg(r.d);
+    vec3 color = phong_ambient(s, m);
+    /* TODO 3.3: the sum over the lights */
+    return color;
+}
+
+vec3 phong_sample(const void *ctx, double px, double py, rng *r, stats *st)
+{
+    (void)r;
+    const phong_scene *ps = ctx;
+    ray eye = camera_ray(&ps->cam, px, py);
+    st->c[ST_EYE_RAYS]++;
+    st->rays_by_depth[1]++;
+    hit h;
+    if (!intersect_nearest(ps->s, eye, ps->cam.hither, INFINITY, &h, st))
+        return ps->s->background;
+    st->c[ST_EYE_HITS]++;
+    return phong_shade(ps->s, &h, eye);
+}

@@ -1,0 +1,22 @@
+/* Stage 05 · Recursive ray tracing: reflection and refraction directions
+ *
+ * Teaches:   the mirror direction, and Snell's law n1 sin θi = n2 sin θt
+ * Slides:    "Reflection", "Refraction", "Total Internal Reflection"
+ * Builds on: nothing (common/vec3.h)
+ * New:       optics_reflect(), optics_refract()
+ */
+#include "optics.h"
+
+#include <math.h>
+
+vec3 optics_reflect(vec3 d, vec3 n)
+{
+    /* TODO 5.1: the reflected direction */
+    return d;
+}
+
+bool optics_refract(vec3 d, vec3 n, double eta, vec3 *t)
+{
+    /* TODO 5.2: Snell's law, and total internal reflection when sin θt > 1 */
+    return false;
+}

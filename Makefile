@@ -85,7 +85,14 @@ $(BUILD)/tests/common_%: $(BUILD)/obj/tests/unit/%.o $(LIBCOMMON)
 .PHONY: all demo test unit refs gallery fuzz clean deps
 # keep objects that make sees as intermediate (the test objects)
 .SECONDARY:
-all: $(BINS) $(TOOLS)
+all: $(BINS) $(TOOLS) $(BUILD)/exercises.stamp
+
+# exercises/ is regenerated whenever a lesson changes, never over a student's
+# own changes (tools/sync-exercises), and committed: a test fails until it is
+ALL_LESSONS := $(foreach s,$(STAGES),$(wildcard stages/$(s)/*.[ch])) stages/stages.txt tools/make-exercises
+$(BUILD)/exercises.stamp: $(ALL_LESSONS)
+	@tools/sync-exercises $(BUILD)
+	@mkdir -p $(@D) && touch $@
 
 $(LIBCOMMON): $(COMMON_OBJ)
 	@mkdir -p $(@D)

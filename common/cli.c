@@ -74,7 +74,7 @@ static void print_help(const cli_program *p, const cli_option *extra, int nextra
 }
 
 /* Whole-string integer within [lo, hi]. */
-static bool parse_long(const char *s, long lo, long hi, long *out)
+bool cli_parse_long(const char *s, long lo, long hi, long *out)
 {
     char *end;
     errno = 0;
@@ -85,7 +85,7 @@ static bool parse_long(const char *s, long lo, long hi, long *out)
     return true;
 }
 
-static bool parse_double(const char *s, double lo, double hi, double *out)
+bool cli_parse_double(const char *s, double lo, double hi, double *out)
 {
     char *end;
     errno = 0;
@@ -94,6 +94,23 @@ static bool parse_double(const char *s, double lo, double hi, double *out)
         return false;
     *out = v;
     return true;
+}
+
+const char *cli_option_value(int argc, char **argv, int *i, const char *name, bool *missing)
+{
+    size_t n = strlen(name);
+    const char *arg = argv[*i];
+    if (strncmp(arg, name, n) != 0)
+        return NULL;
+    if (arg[n] == '=')
+        return arg + n + 1;
+    if (arg[n] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        *missing = true;
+        return NULL;
+    }
+    return argv[++*i];
 }
 
 static void range_error(const cli_program *p, const char *name, const char *value, double lo, double hi)
@@ -111,14 +128,14 @@ static void set_extra(const cli_program *p, const cli_option *o, const char *val
         break;
     case OPT_INT: {
         long v;
-        if (!parse_long(value, (long)o->min, (long)o->max, &v))
+        if (!cli_parse_long(value, (long)o->min, (long)o->max, &v))
             range_error(p, o->name, value, o->min, o->max);
         *(int *)o->dest = (int)v;
         break;
     }
     case OPT_DOUBLE: {
         double v;
-        if (!parse_double(value, o->min, o->max, &v))
+        if (!cli_parse_double(value, o->min, o->max, &v))
             range_error(p, o->name, value, o->min, o->max);
         *(double *)o->dest = v;
         break;

@@ -67,4 +67,15 @@ void cli_parse(int argc, char **argv, const cli_program *program, const cli_opti
 /* The number of online cores (at least 1). */
 int cli_default_threads(void);
 
+/* Helpers for the tools' own command lines (imgdiff, imgztest):
+ *   cli_parse_long / cli_parse_double: the whole string is a number within
+ *        [lo, hi] (doubles also finite); writes *out and returns true.
+ *   cli_option_value(argc, argv, &i, "--name", &missing): the value of
+ *        option --name at argv[i], written "--name V" (i then moves past V)
+ *        or "--name=V"; NULL when argv[i] is another argument, or when the
+ *        value is missing (then *missing is set). */
+bool cli_parse_long(const char *s, long lo, long hi, long *out);
+bool cli_parse_double(const char *s, double lo, double hi, double *out);
+const char *cli_option_value(int argc, char **argv, int *i, const char *name, bool *missing);
+
 #endif

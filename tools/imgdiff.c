@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "image.h"
+#include "cli.h"
 #include "imgcmp.h"
 
 static const char USAGE[] =
@@ -43,45 +44,8 @@ static int usage_error(const char *message, const char *arg)
     return 2;
 }
 
-static bool parse_int(const char *s, int lo, int hi, int *out)
-{
-    char *end;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || v < lo || v > hi)
-        return false;
-    *out = (int)v;
-    return true;
-}
 
-static bool parse_frac(const char *s, double *out)
-{
-    char *end;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !(v >= 0 && v <= 1))
-        return false;
-    *out = v;
-    return true;
-}
 
-/* The value of option `name` at argv[*i], written "--name V" or "--name=V";
- * NULL when argv[*i] is another argument, or when the value is missing
- * (then *missing is set). */
-static const char *option_value(int argc, char **argv, int *i, const char *name, bool *missing)
-{
-    size_t n = strlen(name);
-    const char *arg = argv[*i];
-    if (strncmp(arg, name, n) != 0)
-        return NULL;
-    if (arg[n] == '=')
-        return arg + n + 1;
-    if (arg[n] != '\0')
-        return NULL;
-    if (*i + 1 >= argc) {
-        *missing = true;
-        return NULL;
-    }
-    return argv[++*i];
-}
 
 /* Options may come before, between or after the two images.  Returns -1 to
  * go on, otherwise the exit status (0 after --help, 2 on a mistake). */
@@ -97,13 +61,15 @@ static int parse_options(int argc, char **argv, options *opt)
             return 0;
         } else if (strcmp(arg, "--quiet") == 0) {
             opt->quiet = true;
-        } else if ((value = option_value(argc, argv, &i, "--tol", &missing))) {
-            if (!parse_int(value, 0, 255, &opt->tol))
+        } else if ((value = cli_option_value(argc, argv, &i, "--tol", &missing))) {
+            long tol;
+            if (!cli_parse_long(value, 0, 255, &tol))
                 return usage_error("--tol wants a whole number 0..255, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--max-frac", &missing))) {
-            if (!parse_frac(value, &opt->max_frac))
+            opt->tol = (int)tol;
+        } else if ((value = cli_option_value(argc, argv, &i, "--max-frac", &missing))) {
+            if (!cli_parse_double(value, 0, 1, &opt->max_frac))
                 return usage_error("--max-frac wants a number 0..1, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--heatmap", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--heatmap", &missing))) {
             opt->heatmap = value;
         } else if (missing) {
             return usage_error("missing value after ", arg);

@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli.h"
 #include "image.h"
 #include "imgcmp.h"
 
@@ -56,46 +57,26 @@ static int usage_error(const char *message, const char *arg)
     return 2;
 }
 
+/* A whole number from lo to a billion. */
 static bool parse_int(const char *s, int lo, int *out)
 {
-    char *end;
-    long v = strtol(s, &end, 10);
-    if (end == s || *end != '\0' || v < lo || v > 1000000000L)
+    long v;
+    if (!cli_parse_long(s, lo, 1000000000L, &v))
         return false;
     *out = (int)v;
     return true;
 }
 
-/* A number in [lo, hi], or in (lo, hi) when `open`. */
+/* A number in [lo, hi], or in (lo, hi) when open. */
 static bool parse_number(const char *s, double lo, double hi, bool open, double *out)
 {
-    char *end;
-    double v = strtod(s, &end);
-    if (end == s || *end != '\0' || !(open ? v > lo && v < hi : v >= lo && v <= hi))
+    double v;
+    if (!cli_parse_double(s, lo, hi, &v) || (open && (v == lo || v == hi)))
         return false;
     *out = v;
     return true;
 }
 
-/* The value of option `name` at argv[*i], written "--name V" or "--name=V";
- * NULL when argv[*i] is another argument, or when the value is missing
- * (then *missing is set). */
-static const char *option_value(int argc, char **argv, int *i, const char *name, bool *missing)
-{
-    size_t n = strlen(name);
-    const char *arg = argv[*i];
-    if (strncmp(arg, name, n) != 0)
-        return NULL;
-    if (arg[n] == '=')
-        return arg + n + 1;
-    if (arg[n] != '\0')
-        return NULL;
-    if (*i + 1 >= argc) {
-        *missing = true;
-        return NULL;
-    }
-    return argv[++*i];
-}
 
 /* Options may come before, between or after the three images.  Returns -1
  * to go on, otherwise the exit status (0 after --help, 2 on a mistake). */
@@ -112,21 +93,21 @@ static int parse_options(int argc, char **argv, options *opt)
             return 0;
         } else if (strcmp(arg, "--quiet") == 0) {
             opt->quiet = true;
-        } else if ((value = option_value(argc, argv, &i, "--n", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--n", &missing))) {
             if (!parse_int(value, 1, &opt->n))
                 return usage_error("--n wants a whole number >= 1, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--ref-n", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--ref-n", &missing))) {
             if (!parse_int(value, 2, &opt->ref_n))
                 return usage_error("--ref-n wants a whole number >= 2, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--test-var", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--test-var", &missing))) {
             opt->test_var = value;
-        } else if ((value = option_value(argc, argv, &i, "--alpha", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--alpha", &missing))) {
             if (!parse_number(value, 0, 1, true, &opt->params.alpha))
                 return usage_error("--alpha wants a number between 0 and 1, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--min-pass", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--min-pass", &missing))) {
             if (!parse_number(value, 0, 1, false, &opt->params.min_pass_fraction))
                 return usage_error("--min-pass wants a number 0..1, not ", value);
-        } else if ((value = option_value(argc, argv, &i, "--zmap", &missing))) {
+        } else if ((value = cli_option_value(argc, argv, &i, "--zmap", &missing))) {
             opt->zmap = value;
         } else if (missing) {
             return usage_error("missing value after ", arg);

@@ -108,9 +108,15 @@ vec3 scene_light_color(const scene *s, int i)
     return v3(k, k, k);
 }
 
-static const char *const kind_names[PRIM_KIND_COUNT] = {"sphere", "cone", "polygon", "patch"};
-static const char *const kind_stages[PRIM_KIND_COUNT] = {"01_ray_casting", "02_intersections",
-                                                          "02_intersections", "02_intersections"};
+static const char *const kind_names[PRIM_KIND_COUNT] = {
+    [PRIM_SPHERE] = "sphere", [PRIM_CONE] = "cone", [PRIM_POLYGON] = "polygon", [PRIM_PATCH] = "patch",
+    [PRIM_QUADRIC] = "quadric", [PRIM_POLYHEDRON] = "polyhedron", [PRIM_TORUS] = "torus", [PRIM_BLOB] = "blob",
+    [PRIM_BEZIER] = "bezier patch", [PRIM_CSG] = "csg", [PRIM_MESH] = "gltf mesh"};
+static const char *const kind_stages[PRIM_KIND_COUNT] = {
+    [PRIM_SPHERE] = "01_ray_casting", [PRIM_CONE] = "02_intersections", [PRIM_POLYGON] = "02_intersections",
+    [PRIM_PATCH] = "02_intersections", [PRIM_QUADRIC] = "07_surfaces", [PRIM_POLYHEDRON] = "07_surfaces",
+    [PRIM_TORUS] = "07_surfaces", [PRIM_BLOB] = "07_surfaces", [PRIM_BEZIER] = "07_surfaces",
+    [PRIM_CSG] = "07_surfaces", [PRIM_MESH] = "07_surfaces"};
 
 const char *prim_kind_name(prim_kind k)
 {

@@ -34,6 +34,14 @@ typedef enum {
     PRIM_CONE,    /* NFF `c`: cone or cylinder between two capped-off discs (caps are open) */
     PRIM_POLYGON, /* NFF `p`: planar polygon, 3 or more vertices, convex or not */
     PRIM_PATCH,   /* NFF `pp`: polygon with a normal at each vertex (smooth shaded) */
+    /* Extension keywords of stage 07_surfaces (scenes/README.md): */
+    PRIM_QUADRIC,    /* `quadric`: a general quadric surface clipped to a box */
+    PRIM_POLYHEDRON, /* `box`, `polyhedron`: a convex solid, the intersection of half-spaces */
+    PRIM_TORUS,      /* `torus` */
+    PRIM_BLOB,       /* `blob`: metaballs, an implicit surface f(p) = threshold */
+    PRIM_BEZIER,     /* `bezier`: a bicubic Bézier patch of 16 control points */
+    PRIM_CSG,        /* `csg`: union, intersection or difference of two solids */
+    PRIM_MESH,       /* `gltf`: a triangle of a glTF mesh, with vertex normals */
     PRIM_KIND_COUNT
 } prim_kind;
 
@@ -41,6 +49,23 @@ typedef enum {
 /* Every kind plain NFF has (stages 02 onwards accept all of them). */
 #define PRIM_NFF_KINDS \
     (PRIM_BIT(PRIM_SPHERE) | PRIM_BIT(PRIM_CONE) | PRIM_BIT(PRIM_POLYGON) | PRIM_BIT(PRIM_PATCH))
+
+/* The solids CSG can combine (they have an inside). */
+#define PRIM_SOLID_KINDS \
+    (PRIM_BIT(PRIM_SPHERE) | PRIM_BIT(PRIM_QUADRIC) | PRIM_BIT(PRIM_POLYHEDRON) | PRIM_BIT(PRIM_TORUS) | \
+     PRIM_BIT(PRIM_CSG))
+/* Every kind (stage 07 onwards). */
+#define PRIM_ALL_KINDS ((1u << PRIM_KIND_COUNT) - 1)
+
+typedef enum { CSG_UNION, CSG_INTERSECTION, CSG_DIFFERENCE } csg_op;
+
+/* A half-space n·p <= d of a polyhedron (n need not be unit length: the
+ * reader normalises it). */
+typedef struct { vec3 n; double d; } halfspace;
+
+/* One metaball: field strength · (1 − (r/radius)²)² inside radius, 0 outside
+ * (the "soft object" field of Wyvill et al.). */
+typedef struct { vec3 center; double radius, strength; } blob_ball;
 
 /* NFF `f`: colour r g b, diffuse Kd, specular Ks, Phong exponent Shine,
  * transmittance T, index of refraction ior. */
@@ -81,7 +106,30 @@ typedef struct {
         /* vertices scene.verts[first .. first+count-1]; for a patch also
          * scene.normals[first .. first+count-1] (unit length). */
         struct { int first, count; } poly;
+        /* a x² + b y² + c z² + d xy + e xz + f yz + g x + h y + i z + j = 0
+         * (coef[0..9] = a..j); the solid is where the left side is < 0,
+         * clipped to the box lo..hi */
+        struct { double coef[10]; vec3 lo, hi; } quadric;
+        /* scene.planes[first .. first+count-1]; the solid is where every
+         * n·p <= d holds */
+        struct { int first, count; } polyhedron;
+        /* the circle of radius R around `center` in the plane normal to the
+         * unit `axis`, swept by a disc of radius r (R > 0, r > 0) */
+        struct { vec3 center, axis; double R, r; } torus;
+        /* scene.balls[first .. first+count-1]; the surface is where the
+         * summed field equals threshold (> 0); the solid where it exceeds it */
+        struct { int first, count; double threshold; } blob;
+        /* control points scene.verts[first .. first+15], row by row:
+         * P(u, v) = Σ B_i(u) B_j(v) verts[first + 4 i + j] */
+        struct { int first; } bezier;
+        /* two operand primitives (solids, marked in_csg) */
+        struct { csg_op op; int left, right; } csg;
+        /* a triangle of a glTF mesh: vertices and normals scene.verts /
+         * scene.normals[first .. first+2] (world space) */
+        struct { int first; } mesh;
     } u;
+    /* An operand of a CSG node: it is intersected only through its node. */
+    bool in_csg;
     /* Filled by a lesson's prepare step (not by the reader): the plane
      * n.p + c = 0 through a polygon, with unit n, and the axis dropped for
      * the 2D inside test (the largest component of n). */
@@ -98,6 +146,8 @@ typedef struct {
     light *lights;         int nlights, cap_lights;
     material *materials;   int nmaterials, cap_materials;
     primitive *prims;      int nprims, cap_prims;
+    halfspace *planes;     int nplanes, cap_planes;   /* polyhedra */
+    blob_ball *balls;      int nballs, cap_balls;     /* blobs */
     vec3 *verts;           /* polygon vertices */
     vec3 *normals;         /* vertex normals, parallel to verts (zero for `p` vertices) */
     int nverts, cap_verts;
@@ -110,6 +160,8 @@ int scene_add_light(scene *s, light l);
 int scene_add_prim(scene *s, primitive p);
 /* Appends one vertex with its normal (pass a zero normal for `p`). */
 int scene_add_vertex(scene *s, vec3 p, vec3 n);
+int scene_add_halfspace(scene *s, halfspace h);
+int scene_add_ball(scene *s, blob_ball b);
 
 vec3 scene_light_color(const scene *s, int i);
 int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen);

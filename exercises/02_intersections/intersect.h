@@ -26,6 +26,11 @@
  *        true as soon as any primitive is hit with t in (t_min, t_max): for
  *        shadow rays, where which occluder it is does not matter.
  *
+ *   intersect_query_nearest(q, s, ...), intersect_query_any(q, s, ...)
+ *        the same questions through a scene_query (common/query.h): q's
+ *        functions when it has them, else the two above on s.  Stages 04
+ *        onwards ask this way, so later stages can swap the answer.
+ *
  * st must not be NULL: both searches add the number of ray–primitive tests
  * they made to st->c[ST_ISECT_TESTS].  r.d need not be unit length.
  */
@@ -35,6 +40,7 @@
 #include <stdbool.h>
 
 #include "hit.h"
+#include "query.h"
 #include "scene.h"
 #include "stats.h"
 #include "vec3.h"
@@ -42,5 +48,8 @@
 void intersect_prepare(scene *s);
 bool intersect_nearest(const scene *s, ray r, double t_min, double t_max, hit *h, stats *st);
 bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st);
+bool intersect_query_nearest(const scene_query *q, const scene *s, ray r, double t_min, double t_max, hit *h,
+                             stats *st);
+bool intersect_query_any(const scene_query *q, const scene *s, ray r, double t_min, double t_max, stats *st);
 
 #endif

@@ -3,7 +3,7 @@
  * Teaches:   a point is lit only if nothing lies between it and the light
  * Slides:    "The Shadow Ray", "Shadow Rays"
  * Builds on: 03_phong (phong_facing, phong_ambient, phong_light),
- *            02_intersections (intersect_nearest, intersect_any)
+ *            02_intersections (intersect_query_nearest, intersect_query_any)
  * New:       shadow_origin(), shadow_transmittance(), shadow_shade(), shadow_sample()
  */
 #include "shadow.h"
@@ -73,7 +73,7 @@ vec3 shadow_sample(const void *ctx, double px, double py, rng *r, stats *st)
     st->c[ST_EYE_RAYS]++;
     st->rays_by_depth[1]++;
     hit h;
-    if (!intersect_nearest(ss->s, eye, ss->cam.hither, INFINITY, &h, st))
+    if (!intersect_query_nearest(&ss->shadow.query, ss->s, eye, ss->cam.hither, INFINITY, &h, st))
         return ss->s->background;
     st->c[ST_EYE_HITS]++;
     return shadow_shade(ss->s, &h, eye, &ss->shadow, st);

@@ -32,6 +32,7 @@
 #include "01_ray_casting/camera.h"
 #include "cli.h"
 #include "hit.h"
+#include "query.h"
 #include "render.h"
 #include "scene.h"
 
@@ -40,6 +41,8 @@ typedef enum { SHADOW_OPAQUE, SHADOW_FILTER } shadow_mode;
 typedef struct {
     double bias;          /* origin offset along the normal, scene units */
     shadow_mode transparent;
+    scene_query query;    /* how rays find surfaces (common/query.h); zero:
+                           * stage 02's search over every primitive */
 } shadow_opts;
 
 typedef struct {

@@ -3,7 +3,7 @@
  * Teaches:   a point is lit only if nothing lies between it and the light
  * Slides:    "The Shadow Ray", "Shadow Rays"
  * Builds on: 03_phong (phong_facing, phong_ambient, phong_light),
- *            02_intersections (intersect_nearest, intersect_any)
+ *            02_intersections (intersect_query_nearest, intersect_query_any)
  * New:       shadow_origin(), shadow_transmittance(), shadow_shade(), shadow_sample()
  */
 #include "shadow.h"
@@ -38,7 +38,7 @@ double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, cons
 
     /* BEGIN SOLUTION 4.1: the shadow ray is blocked only by a hit before the light */
     if (o->transparent == SHADOW_OPAQUE) {
-        if (!intersect_any(s, shadow, 0, dist, st))
+        if (!intersect_query_any(&o->query, s, shadow, 0, dist, st))
             return 1;
         st->c[ST_SHADOW_HITS]++;
         return 0;
@@ -51,7 +51,7 @@ double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, cons
     double passed = 1, t_from = 0;
     hit h;
     bool in_the_way = false;
-    while (intersect_nearest(s, shadow, t_from, dist, &h, st)) {
+    while (intersect_query_nearest(&o->query, s, shadow, t_from, dist, &h, st)) {
         if (!in_the_way)
             st->c[ST_SHADOW_HITS]++;
         in_the_way = true;
@@ -98,7 +98,7 @@ vec3 shadow_sample(const void *ctx, double px, double py, rng *r, stats *st)
     st->c[ST_EYE_RAYS]++;
     st->rays_by_depth[1]++;
     hit h;
-    if (!intersect_nearest(ss->s, eye, ss->cam.hither, INFINITY, &h, st))
+    if (!intersect_query_nearest(&ss->shadow.query, ss->s, eye, ss->cam.hither, INFINITY, &h, st))
         return ss->s->background;
     st->c[ST_EYE_HITS]++;
     return shadow_shade(ss->s, &h, eye, &ss->shadow, st);

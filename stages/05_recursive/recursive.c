@@ -3,7 +3,7 @@
  * Teaches:   trace(p, d, step): local + Ks × reflected + T × transmitted, and when to stop
  * Slides:    "Recursive Ray Tracing", "The Ray Tree", "When to Stop"
  * Builds on: 04_shadow_rays (shadow_shade), 03_phong (phong_facing),
- *            02_intersections (intersect_nearest), 01_ray_casting (camera_ray)
+ *            02_intersections (intersect_query_nearest), 01_ray_casting (camera_ray)
  * New:       trace(), recursive_sample(), optics.c
  */
 #include "recursive.h"
@@ -60,7 +60,7 @@ static vec3 trace_at(const tracer *tr, ray r, int depth, double weight, trace_no
      * (already offset) origin. */
     hit h;
     *t_hit = INFINITY;
-    if (!intersect_nearest(s, r, depth == 1 ? tr->cam.hither : 0, INFINITY, &h, st)) {
+    if (!intersect_query_nearest(&tr->shadow.query, s, r, depth == 1 ? tr->cam.hither : 0, INFINITY, &h, st)) {
         if (node)
             record_miss(node, s->background);
         return s->background;

@@ -51,7 +51,7 @@
 typedef struct {
     const scene *s;
     camera cam;
-    shadow_opts shadow;
+    shadow_opts shadow;  /* also carries the scene_query every ray asks */
     int max_depth;       /* the eye ray is depth 1 */
     double min_weight;   /* rays of smaller accumulated weight are not traced */
     bool spd;            /* Haines' SPD procedure (see above) */

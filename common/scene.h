@@ -103,8 +103,9 @@ typedef struct {
          * inside_out when the file gave both radii negative (NFF: only the
          * inside is visible); radii are stored positive. */
         struct { vec3 base, apex; double base_r, apex_r; bool inside_out; } cone;
-        /* vertices scene.verts[first .. first+count-1]; for a patch also
-         * scene.normals[first .. first+count-1] (unit length). */
+        /* vertices scene.verts[first .. first+count-1]; for a patch (and a
+         * glTF mesh triangle, count 3) also scene.normals[first ..
+         * first+count-1] (unit length). */
         struct { int first, count; } poly;
         /* a x² + b y² + c z² + d xy + e xz + f yz + g x + h y + i z + j = 0
          * (coef[0..9] = a..j); the solid is where the left side is < 0,
@@ -124,9 +125,6 @@ typedef struct {
         struct { int first; } bezier;
         /* two operand primitives (solids, marked in_csg) */
         struct { csg_op op; int left, right; } csg;
-        /* a triangle of a glTF mesh: vertices and normals scene.verts /
-         * scene.normals[first .. first+2] (world space) */
-        struct { int first; } mesh;
     } u;
     /* An operand of a CSG node: it is intersected only through its node. */
     bool in_csg;

@@ -23,7 +23,7 @@ void intersect_prepare(scene *s)
 {
     for (int i = 0; i < s->nprims; i++) {
         primitive *prim = &s->prims[i];
-        if (prim->kind == PRIM_POLYGON || prim->kind == PRIM_PATCH)
+        if (prim->kind == PRIM_POLYGON || prim->kind == PRIM_PATCH || prim->kind == PRIM_MESH)
             polygon_prepare(s, prim);
     }
 }
@@ -31,8 +31,8 @@ void intersect_prepare(scene *s)
 /* One ray–primitive test: whether it hits in (t_min, t_max), and where.
  * Triangles also report their barycentric coordinates, which a patch needs
  * for its shading normal; other kinds leave *beta, *gamma alone. */
-static bool prim_intersect(const scene *s, const primitive *prim, ray r, double t_min, double t_max, double *t,
-                           double *beta, double *gamma)
+bool intersect_one(const scene *s, const primitive *prim, ray r, double t_min, double t_max, double *t,
+                   double *beta, double *gamma)
 {
     switch (prim->kind) {
     case PRIM_SPHERE:
@@ -41,7 +41,8 @@ static bool prim_intersect(const scene *s, const primitive *prim, ray r, double 
         return cone_intersect(prim->u.cone.base, prim->u.cone.base_r, prim->u.cone.apex, prim->u.cone.apex_r, r,
                               t_min, t_max, t);
     case PRIM_POLYGON:
-    case PRIM_PATCH: {
+    case PRIM_PATCH:
+    case PRIM_MESH: /* a glTF triangle (stage 07) is a patch of three vertices */ {
         if (!prim->plane.ready)
             return false; /* zero area (or intersect_prepare was not called) */
         const vec3 *v = s->verts + prim->u.poly.first;
@@ -108,7 +109,7 @@ bool intersect_nearest(const scene *s, ray r, double t_min, double t_max, hit *h
     double t_best = t_max, beta_best = 0, gamma_best = 0;
     double t, beta = 0, gamma = 0;
     for (int i = 0; i < s->nprims; i++) {
-        if (prim_intersect(s, &s->prims[i], r, t_min, t_best, &t, &beta, &gamma)) {
+        if (intersect_one(s, &s->prims[i], r, t_min, t_best, &t, &beta, &gamma)) {
             best = i;
             t_best = t;
             beta_best = beta;
@@ -120,8 +121,14 @@ bool intersect_nearest(const scene *s, ray r, double t_min, double t_max, hit *h
         return false;
 
     /* The surface details, for the accepted hit only. */
-    const primitive *prim = &s->prims[best];
-    vec3 p = ray_at(r, t_best);
+    intersect_describe(s, best, r, t_best, beta_best, gamma_best, h);
+    return true;
+}
+
+void intersect_describe(const scene *s, int index, ray r, double t, double beta, double gamma, hit *h)
+{
+    const primitive *prim = &s->prims[index];
+    vec3 p = ray_at(r, t);
     vec3 n;
     switch (prim->kind) {
     case PRIM_SPHERE:
@@ -132,16 +139,15 @@ bool intersect_nearest(const scene *s, ray r, double t_min, double t_max, hit *h
         if (prim->u.cone.inside_out)
             n = v3_neg(n);
         break;
-    default: /* polygons and patches */
+    default: /* polygons, patches and mesh triangles */
         n = prim->plane.n;
         break;
     }
-    h->t = t_best;
+    h->t = t;
     h->p = p;
     h->n = n;
-    h->ns = prim->kind == PRIM_PATCH ? patch_normal(s, prim, p, beta_best, gamma_best, n) : n;
-    h->prim = best;
-    return true;
+    h->ns = prim->kind == PRIM_PATCH || prim->kind == PRIM_MESH ? patch_normal(s, prim, p, beta, gamma, n) : n;
+    h->prim = index;
 }
 
 bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st)

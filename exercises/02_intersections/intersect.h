@@ -47,6 +47,12 @@
 
 void intersect_prepare(scene *s);
 bool intersect_nearest(const scene *s, ray r, double t_min, double t_max, hit *h, stats *st);
+/* The two halves of intersect_nearest, for stages that add primitive kinds
+ * (07): one primitive's test (t, and a triangle's β, γ), and the hit record
+ * of an accepted hit on primitive `index` at t. */
+bool intersect_one(const scene *s, const primitive *prim, ray r, double t_min, double t_max, double *t,
+                   double *beta, double *gamma);
+void intersect_describe(const scene *s, int index, ray r, double t, double beta, double gamma, hit *h);
 bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st);
 bool intersect_query_nearest(const scene_query *q, const scene *s, ray r, double t_min, double t_max, hit *h,
                              stats *st);

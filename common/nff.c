@@ -41,6 +41,12 @@
 /* up is refused when the sine of its angle to the view direction is below
  * this: the camera's right vector (f × up) would be mostly rounding noise. */
 #define NFF_MIN_UP_SINE 1e-9
+/* Limits of stage 07's lists: a polyhedron's faces (its checks cost O(n³),
+ * see scene.c), a blob's balls, and how deep CSG nodes may nest (the reader
+ * recurses once a level). */
+#define NFF_MAX_PLANES 1000
+#define NFF_MAX_BALLS 10000
+#define NFF_MAX_CSG_DEPTH 64
 
 typedef struct {
     const char *s; /* not NUL-terminated */
@@ -50,12 +56,33 @@ typedef struct {
 
 typedef enum {
     KW_NONE, KW_V, KW_FROM, KW_AT, KW_UP, KW_ANGLE, KW_HITHER, KW_RESOLUTION,
-    KW_B, KW_L, KW_F, KW_C, KW_S, KW_P, KW_PP, KW_COUNT
+    KW_B, KW_L, KW_F, KW_C, KW_S, KW_P, KW_PP,
+    KW_QUADRIC, KW_BOX, KW_POLYHEDRON, KW_TORUS, KW_BLOB, KW_BEZIER, KW_CSG, KW_COUNT
 } keyword;
 
 static const char *const kw_names[KW_COUNT] = {
     "", "v", "from", "at", "up", "angle", "hither", "resolution", "b", "l", "f", "c", "s", "p", "pp",
+    "quadric", "box", "polyhedron", "torus", "blob", "bezier", "csg",
 };
+
+/* What a keyword that takes a count and a list says in "too few numbers"
+ * messages, and the limits of its count. */
+typedef struct {
+    const char *before;      /* what precedes the items, count not read: "a vertex count" */
+    const char *before_read; /* the same once the count is known: "a count" */
+    int lead;                /* how many numbers that is */
+    const char *item, *items; /* "vertex", "vertices" */
+    const char *owner;       /* what needs them: "a polygon" */
+    int min, max;
+    const char *above_max;   /* what a count above max is: "absurd" */
+} list_shape;
+
+static const list_shape vertex_list = {"a vertex count", "a count", 1, "vertex", "vertices", "a polygon", 3,
+                                       NFF_MAX_VERTS, "absurd"};
+static const list_shape plane_list = {"a half-space count", "a count", 1, "half-space", "half-spaces",
+                                      "a polyhedron", 4, NFF_MAX_PLANES, "too large"};
+static const list_shape ball_list = {"a threshold and a ball count", "a threshold, a count", 2, "ball", "balls",
+                                     "a blob", 1, NFF_MAX_BALLS, "too large"};
 
 typedef struct {
     const char *text;
@@ -69,11 +96,13 @@ typedef struct {
     size_t errlen;
     /* The entity being read, for "too few / too many numbers" messages. */
     const char *kw;
-    const char *expects; /* how many numbers it takes; NULL for a polygon */
-    int count, per;      /* a polygon's vertex count (0: not read yet), numbers a vertex */
+    const char *expects; /* how many numbers it takes; NULL for a list (`p`, `blob` ...) */
+    const list_shape *list; /* the list being read, when expects is NULL */
+    int count, per;      /* its item count (0: not read yet), numbers an item */
     int num_line;        /* line of the last number read */
     int view_line;       /* line of the `v` keyword, 0 before it */
     int material;        /* index of the current `f`, -1 before the first */
+    int csg_depth;       /* how many `csg` nodes enclose what is being read */
 } parser;
 
 /* ------------------------------------------------------------ messages */
@@ -204,12 +233,15 @@ static void begin(parser *P, const char *kw, const char *expects)
     P->expects = expects;
 }
 
-/* The same for `p` and `pp`, whose count is known once read; the message
- * is only formatted on an error (snprintf per polygon would be slow). */
-static void begin_polygon(parser *P, const char *kw, int count, int per)
+/* The same for a keyword followed by a count and that many items of `per`
+ * numbers (`p`, `pp`, `polyhedron`, `blob`), whose count is known once read;
+ * the message is only formatted on an error (snprintf per polygon would be
+ * slow). */
+static void begin_list(parser *P, const char *kw, const list_shape *list, int count, int per)
 {
     P->kw = kw;
     P->expects = NULL;
+    P->list = list;
     P->count = count;
     P->per = per;
 }
@@ -218,11 +250,12 @@ static const char *expects(const parser *P, char buf[96])
 {
     if (P->expects)
         return P->expects;
+    const list_shape *l = P->list;
     if (P->count == 0)
-        snprintf(buf, 96, "a vertex count, then %d numbers a vertex", P->per);
+        snprintf(buf, 96, "%s, then %d numbers a %s", l->before, P->per, l->item);
     else
-        snprintf(buf, 96, "%d: a count, then %d vertices of %d numbers", 1 + P->count * P->per,
-                 P->count, P->per);
+        snprintf(buf, 96, "%d: %s, then %d %s of %d numbers", l->lead + P->count * P->per, l->before_read,
+                 P->count, l->items, P->per);
     return buf;
 }
 
@@ -534,6 +567,7 @@ static bool add_prim(parser *P, primitive p)
             return out_of_memory(P, p.line);
     }
     p.material = P->material;
+    p.in_csg = P->csg_depth > 0;
     if (scene_add_prim(P->s, p) < 0)
         return out_of_memory(P, p.line);
     return true;
@@ -578,18 +612,20 @@ static bool parse_cone(parser *P, token kw)
     return add_prim(P, p);
 }
 
-/* The vertex count of `p` / `pp`: a whole number from 3 to NFF_MAX_VERTS. */
-static bool read_count(parser *P, int *count)
+/* The item count of a list (begin_list): a whole number from l->min to
+ * l->max. */
+static bool read_count(parser *P, const list_shape *l, int *count)
 {
     double n;
     if (!read_num(P, &n))
         return false;
     if (n != floor(n))
-        return fail(P, P->num_line, "vertex count %g is not a whole number", n);
-    if (n < 3)
-        return fail(P, P->num_line, "a polygon needs at least 3 vertices (got %.0f)", n);
-    if (n > NFF_MAX_VERTS)
-        return fail(P, P->num_line, "vertex count %.0f is absurd (at most %d)", n, NFF_MAX_VERTS);
+        return fail(P, P->num_line, "%s count %g is not a whole number", l->item, n);
+    if (n < l->min)
+        return fail(P, P->num_line, "%s needs at least %d %s (got %.0f)", l->owner, l->min,
+                    l->min == 1 ? l->item : l->items, n);
+    if (n > l->max)
+        return fail(P, P->num_line, "%s count %.0f is %s (at most %d)", l->item, n, l->above_max, l->max);
     *count = (int)n;
     return true;
 }
@@ -611,10 +647,10 @@ static bool parse_polygon(parser *P, token kw, bool patch)
 {
     const char *name = patch ? "pp" : "p";
     int per = patch ? 6 : 3, count = 0;
-    begin_polygon(P, name, 0, per);
-    if (!read_count(P, &count))
+    begin_list(P, name, &vertex_list, 0, per);
+    if (!read_count(P, &vertex_list, &count))
         return false;
-    begin_polygon(P, name, count, per);
+    begin_list(P, name, &vertex_list, count, per);
     primitive p = {.kind = patch ? PRIM_PATCH : PRIM_POLYGON, .line = kw.line};
     p.u.poly.first = P->s->nverts;
     p.u.poly.count = count;
@@ -626,6 +662,295 @@ static bool parse_polygon(parser *P, token kw, bool patch)
             return out_of_memory(P, P->num_line);
     }
     return add_prim(P, p);
+}
+
+/* ------------------------------------------------------------ stage 07's surfaces */
+
+/* Scales *v to unit length and *d (when given) by the same factor, dividing
+ * by the largest component first so that |v|² neither underflows for tiny
+ * components nor overflows.  False for the zero vector. */
+static bool normalise(vec3 *v, double *d)
+{
+    double m = fmax(fabs(v->x), fmax(fabs(v->y), fabs(v->z)));
+    if (!(m > 0))
+        return false;
+    vec3 w = v3(v->x / m, v->y / m, v->z / m);
+    double len = v3_length(w); /* in [1, √3] */
+    *v = v3_scale(w, 1 / len);
+    if (d)
+        *d = *d / m / len; /* may overflow: the caller checks */
+    return true;
+}
+
+/* The corners of a box, `xmin ymin zmin xmax ymax zmax`; `what` names it in
+ * the message when a max is not above its min. */
+static bool read_box(parser *P, const char *what, vec3 *lo, vec3 *hi)
+{
+    double x[6];
+    int lines[6];
+    for (int i = 0; i < 6; i++) {
+        if (!read_num(P, &x[i]))
+            return false;
+        lines[i] = P->num_line;
+    }
+    for (int a = 0; a < 3; a++)
+        if (!(x[a] < x[a + 3]))
+            return fail(P, lines[a + 3], "%s is empty: %c from %g to %g (the min must be below the max)", what,
+                        "xyz"[a], x[a], x[a + 3]);
+    *lo = v3(x[0], x[1], x[2]);
+    *hi = v3(x[3], x[4], x[5]);
+    return true;
+}
+
+/* `quadric a b c d e f g h i j  xmin ymin zmin  xmax ymax zmax`:
+ * a x² + b y² + c z² + d xy + e xz + f yz + g x + h y + i z + j = 0 inside
+ * the box, the solid where the left side is < 0. */
+static bool parse_quadric(parser *P, token kw)
+{
+    begin(P, "quadric", "16: a .. j, then xmin ymin zmin xmax ymax zmax");
+    primitive p = {.kind = PRIM_QUADRIC, .line = kw.line};
+    bool surface = false;
+    for (int k = 0; k < 10; k++) {
+        if (!read_num(P, &p.u.quadric.coef[k]))
+            return false;
+        surface = surface || (k < 9 && p.u.quadric.coef[k] != 0);
+    }
+    if (!read_box(P, "quadric clip box", &p.u.quadric.lo, &p.u.quadric.hi))
+        return false;
+    if (!surface)
+        return fail(P, kw.line, "quadric has no surface: a .. i are all zero");
+    return add_prim(P, p);
+}
+
+static bool add_halfspace(parser *P, vec3 n, double d)
+{
+    if (scene_add_halfspace(P->s, (halfspace){n, d}) < 0)
+        return out_of_memory(P, P->num_line);
+    return true;
+}
+
+/* `box xmin ymin zmin xmax ymax zmax`: the polyhedron of six half-spaces,
+ * stored in the order -x, +x, -y, +y, -z, +z (n·p <= d, unit n). */
+static bool parse_box(parser *P, token kw)
+{
+    begin(P, "box", "6: xmin ymin zmin xmax ymax zmax");
+    vec3 lo, hi;
+    if (!read_box(P, "box", &lo, &hi))
+        return false;
+    primitive p = {.kind = PRIM_POLYHEDRON, .line = kw.line};
+    p.u.polyhedron.first = P->s->nplanes;
+    p.u.polyhedron.count = 6;
+    for (int a = 0; a < 3; a++) {
+        vec3 n = v3(a == 0, a == 1, a == 2);
+        if (!add_halfspace(P, v3(-(a == 0), -(a == 1), -(a == 2)), -v3_axis(lo, a)) ||
+            !add_halfspace(P, n, v3_axis(hi, a)))
+            return false;
+    }
+    return add_prim(P, p);
+}
+
+/* A polyhedron must be a solid: some point lies in all of its half-spaces,
+ * and the part they enclose is finite.  scene_bounds decides both, from the
+ * polyhedron's vertices (see add_polyhedron in scene.c), here for a view of
+ * the scene that holds this one primitive. */
+static bool check_polyhedron(parser *P, primitive *p)
+{
+    scene one = *P->s; /* shares the arrays; scene_bounds only reads them */
+    one.prims = p;
+    one.nprims = 1;
+    vec3 lo, hi;
+    scene_bounds(&one, &lo, &hi);
+    if (lo.x > hi.x)
+        return fail(P, p->line, "polyhedron is empty: no point lies in all of its %d half-spaces",
+                    p->u.polyhedron.count);
+    if (!v3_is_finite(lo) || !v3_is_finite(hi))
+        return fail(P, p->line, "polyhedron is unbounded: its half-spaces do not enclose a finite solid");
+    vec3 far = v3_max(v3_neg(lo), hi);
+    if (!(far.x <= NFF_MAX_ABS && far.y <= NFF_MAX_ABS && far.z <= NFF_MAX_ABS))
+        return fail(P, p->line, "polyhedron reaches beyond 1e30 of the origin");
+    return true;
+}
+
+/* `polyhedron n` then n half-spaces `nx ny nz d` (n·p <= d), stored with
+ * unit normals. */
+static bool parse_polyhedron(parser *P, token kw)
+{
+    int count = 0;
+    begin_list(P, "polyhedron", &plane_list, 0, 4);
+    if (!read_count(P, &plane_list, &count))
+        return false;
+    begin_list(P, "polyhedron", &plane_list, count, 4);
+    primitive p = {.kind = PRIM_POLYHEDRON, .line = kw.line};
+    p.u.polyhedron.first = P->s->nplanes;
+    p.u.polyhedron.count = count;
+    for (int k = 0; k < count; k++) {
+        vec3 n;
+        double d;
+        if (!read_vec(P, &n))
+            return false;
+        int normal_line = P->num_line;
+        if (!read_num(P, &d))
+            return false;
+        if (!normalise(&n, &d))
+            return fail(P, normal_line, "polyhedron half-space %d has a zero normal", k + 1);
+        if (!(fabs(d) <= NFF_MAX_ABS))
+            return fail(P, P->num_line, "polyhedron half-space %d lies beyond 1e30 of the origin (d / |n| = %g)",
+                        k + 1, d);
+        if (!add_halfspace(P, n, d))
+            return false;
+    }
+    return check_polyhedron(P, &p) && add_prim(P, p);
+}
+
+/* `torus cx cy cz  ax ay az  R r`, the axis stored unit length. */
+static bool parse_torus(parser *P, token kw)
+{
+    begin(P, "torus", "8: centre, axis, R, r");
+    primitive p = {.kind = PRIM_TORUS, .line = kw.line};
+    vec3 axis;
+    double R, r;
+    if (!read_vec(P, &p.u.torus.center) || !read_vec(P, &axis))
+        return false;
+    int axis_line = P->num_line;
+    if (!read_num(P, &R))
+        return false;
+    int R_line = P->num_line;
+    if (!read_num(P, &r))
+        return false;
+    if (!normalise(&axis, NULL))
+        return fail(P, axis_line, "torus axis is the zero vector");
+    if (!(R > 0))
+        return fail(P, R_line, "torus radius R (centre to tube) must be > 0 (got %g)", R);
+    if (!(r > 0))
+        return fail(P, P->num_line, "torus tube radius r must be > 0 (got %g)", r);
+    if (!(r < R))
+        return fail(P, P->num_line,
+                    "torus tube radius r (%g) must be below R (%g): a horn or spindle torus intersects itself", r, R);
+    p.u.torus.axis = axis;
+    p.u.torus.R = R;
+    p.u.torus.r = r;
+    return add_prim(P, p);
+}
+
+/* `blob threshold n` then n balls `x y z radius strength`. */
+static bool parse_blob(parser *P, token kw)
+{
+    begin_list(P, "blob", &ball_list, 0, 5);
+    primitive p = {.kind = PRIM_BLOB, .line = kw.line};
+    double threshold;
+    int count = 0;
+    if (!read_num(P, &threshold))
+        return false;
+    if (!(threshold > 0))
+        return fail(P, P->num_line, "blob threshold must be > 0 (got %g)", threshold);
+    if (!read_count(P, &ball_list, &count))
+        return false;
+    begin_list(P, "blob", &ball_list, count, 5);
+    p.u.blob.first = P->s->nballs;
+    p.u.blob.count = count;
+    p.u.blob.threshold = threshold;
+    for (int k = 0; k < count; k++) {
+        blob_ball b;
+        if (!read_vec(P, &b.center) || !read_num(P, &b.radius))
+            return false;
+        if (!(b.radius > 0))
+            return fail(P, P->num_line, "blob ball %d: radius must be > 0 (got %g)", k + 1, b.radius);
+        if (!read_num(P, &b.strength))
+            return false;
+        if (b.strength == 0)
+            return fail(P, P->num_line, "blob ball %d: strength must not be 0 (a negative one subtracts)", k + 1);
+        if (scene_add_ball(P->s, b) < 0)
+            return out_of_memory(P, P->num_line);
+    }
+    return add_prim(P, p);
+}
+
+/* `bezier` then 16 control points, row by row (P[4 i + j] weighs
+ * B_i(u) B_j(v)), stored as vertices with a zero normal. */
+static bool parse_bezier(parser *P, token kw)
+{
+    begin(P, "bezier", "48: 16 control points of 3 numbers");
+    primitive p = {.kind = PRIM_BEZIER, .line = kw.line};
+    p.u.bezier.first = P->s->nverts;
+    bool one_point = true;
+    for (int k = 0; k < 16; k++) {
+        vec3 c;
+        if (!read_vec(P, &c))
+            return false;
+        if (scene_add_vertex(P->s, c, v3(0, 0, 0)) < 0)
+            return out_of_memory(P, P->num_line);
+        vec3 c0 = P->s->verts[p.u.bezier.first];
+        one_point = one_point && c.x == c0.x && c.y == c0.y && c.z == c0.z;
+    }
+    if (one_point)
+        return fail(P, kw.line, "bezier patch has all 16 control points at one place (no surface)");
+    return add_prim(P, p);
+}
+
+/* What may stand in a csg, for messages. */
+#define CSG_SOLIDS "(s, quadric, box, polyhedron, torus, csg)"
+
+static bool parse_csg(parser *P, token kw);
+
+/* `union`, `intersection` or `difference` after `csg`. */
+static bool read_csg_op(parser *P, csg_op *op)
+{
+    static const char *const names[] = {
+        [CSG_UNION] = "union", [CSG_INTERSECTION] = "intersection", [CSG_DIFFERENCE] = "difference"};
+    char shown[48];
+    token t;
+    if (!next(P, &t))
+        return fail(P, last_line(P), "truncated file: 'csg' needs union, intersection or difference");
+    for (int k = 0; k < 3; k++)
+        if (strlen(names[k]) == t.n && memcmp(names[k], t.s, t.n) == 0) {
+            *op = (csg_op)k;
+            return true;
+        }
+    return fail(P, t.line, "csg needs union, intersection or difference, not '%s'", show(t, shown));
+}
+
+/* One operand of the csg at `kw`, read as the keyword it is and added like
+ * any primitive (in_csg, since csg_depth > 0); its index in *index.  A
+ * number in the second operand's place is one too many for the first. */
+static bool parse_operand(parser *P, token kw, bool second, int *index)
+{
+    char shown[48];
+    token t;
+    if (!next(P, &t))
+        return fail(P, last_line(P), "truncated file: the csg on line %d needs two solids " CSG_SOLIDS, kw.line);
+    bool ok;
+    switch (keyword_of(t)) {
+    case KW_S: ok = parse_sphere(P, t); break;
+    case KW_QUADRIC: ok = parse_quadric(P, t); break;
+    case KW_BOX: ok = parse_box(P, t); break;
+    case KW_POLYHEDRON: ok = parse_polyhedron(P, t); break;
+    case KW_TORUS: ok = parse_torus(P, t); break;
+    case KW_CSG: ok = parse_csg(P, t); break;
+    case KW_F:
+        return fail(P, t.line, "'f' inside a csg: its solids take the material current at 'csg' (give 'f' before it)");
+    default:
+        if (second && looks_numeric(t))
+            return not_keyword(P, t);
+        return fail(P, t.line, "csg needs two solids " CSG_SOLIDS ", not '%s'", show(t, shown));
+    }
+    *index = P->s->nprims - 1;
+    return ok;
+}
+
+/* `csg union|intersection|difference A B` in prefix notation, A and B
+ * solids or csg nodes themselves: the operands first, then the node that
+ * refers to them (difference: A minus B). */
+static bool parse_csg(parser *P, token kw)
+{
+    if (P->csg_depth == NFF_MAX_CSG_DEPTH)
+        return fail(P, kw.line, "csg nested more than %d deep", NFF_MAX_CSG_DEPTH);
+    primitive p = {.kind = PRIM_CSG, .line = kw.line};
+    if (!read_csg_op(P, &p.u.csg.op))
+        return false;
+    P->csg_depth++;
+    bool ok = parse_operand(P, kw, false, &p.u.csg.left) && parse_operand(P, kw, true, &p.u.csg.right);
+    P->csg_depth--;
+    return ok && add_prim(P, p);
 }
 
 /* ------------------------------------------------------------ the file */
@@ -654,6 +979,13 @@ static bool parse_entity(parser *P, token t)
     case KW_S: return parse_sphere(P, t);
     case KW_P: return parse_polygon(P, t, false);
     case KW_PP: return parse_polygon(P, t, true);
+    case KW_QUADRIC: return parse_quadric(P, t);
+    case KW_BOX: return parse_box(P, t);
+    case KW_POLYHEDRON: return parse_polyhedron(P, t);
+    case KW_TORUS: return parse_torus(P, t);
+    case KW_BLOB: return parse_blob(P, t);
+    case KW_BEZIER: return parse_bezier(P, t);
+    case KW_CSG: return parse_csg(P, t);
     default:
         return fail(P, t.line, "'%s' outside a 'v' block", kw_names[k]);
     }

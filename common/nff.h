@@ -7,6 +7,13 @@
  * format's description does) reads the same.  Files whose name ends in `.xz`
  * are decompressed on the fly (liblzma), so the SPD files load as they are.
  *
+ * Extension keywords of stage 07_surfaces (scenes/README.md gives the
+ * syntax): `quadric`, `box` and `polyhedron` (both PRIM_POLYHEDRON, with
+ * unit normals in scene.planes), `torus` (unit axis), `blob` (balls in
+ * scene.balls), `bezier` (16 control points in scene.verts) and `csg OP A B`
+ * in prefix notation: the operands are added first, marked in_csg, then the
+ * node that refers to them by index.  Every primitive takes the current `f`.
+ *
  * Every malformed input is refused with one message "path:line: what is
  * wrong" written into `err`; nothing is printed, nothing is left allocated
  * in `out` (it is freed), and the function returns non-zero.  Checked:
@@ -16,7 +23,15 @@
  * than 3 vertices, zero-length patch normals, degenerate views (from == at,
  * up parallel to the view direction, angle outside (0, 180)), resolution
  * <= 0 or above SCENE_MAX_RES, empty or truncated files, missing files, a
- * file without a `v` block.
+ * file without a `v` block.  For stage 07's keywords: a quadric with a .. i
+ * all zero, a box or quadric box with min >= max, a polyhedron of fewer than
+ * 4 or more than 1000 half-spaces, with a zero normal, or that is empty,
+ * unbounded or reaches beyond 1e30 (decided from its vertices, scene.c); a
+ * zero torus axis, R or r <= 0; a blob threshold <= 0, 0 or more than 10000
+ * balls, a radius <= 0 or a strength of 0; a Bézier patch whose 16 points
+ * are one; a csg whose operation is not union, intersection or difference,
+ * whose operands are not two solids (s, quadric, box, polyhedron, torus,
+ * csg), that holds an `f`, or that nests deeper than 64.
  *
  *   nff_parse(text, len, name, out, err, errlen)
  *        parse NFF held in memory; `name` is used in messages (and stored in

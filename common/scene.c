@@ -47,6 +47,8 @@ void scene_free(scene *s)
     free(s->lights);
     free(s->materials);
     free(s->prims);
+    free(s->planes);
+    free(s->balls);
     free(s->verts);
     free(s->normals);
     /* Back to an empty scene, so a second scene_free is harmless. */
@@ -75,6 +77,22 @@ int scene_add_prim(scene *s, primitive p)
         return -1;
     s->prims[s->nprims] = p;
     return s->nprims++;
+}
+
+int scene_add_halfspace(scene *s, halfspace h)
+{
+    if (!grow((void **)&s->planes, &s->cap_planes, s->nplanes, sizeof h))
+        return -1;
+    s->planes[s->nplanes] = h;
+    return s->nplanes++;
+}
+
+int scene_add_ball(scene *s, blob_ball b)
+{
+    if (!grow((void **)&s->balls, &s->cap_balls, s->nballs, sizeof b))
+        return -1;
+    s->balls[s->nballs] = b;
+    return s->nballs++;
 }
 
 int scene_add_vertex(scene *s, vec3 p, vec3 n)
@@ -152,6 +170,95 @@ static void add_ball(vec3 *lo, vec3 *hi, vec3 c, double r)
     *hi = v3_max(*hi, v3_add(c, e));
 }
 
+/* Relative tolerances of the polyhedron's vertex search.  Two planes whose
+ * normals have a sine below PARALLEL_SINE make no edge (they meet 1e9 sizes
+ * away, if at all); a plane whose normal is within PARALLEL_COS of
+ * perpendicular to an edge's line does not cut it (it would, 1e12 sizes
+ * away); a point is inside a half-space when n·p <= d holds to 1e-9 of the
+ * magnitudes involved (rounding leaves some 1e-16 of them). */
+#define PARALLEL_SINE 1e-9
+#define PARALLEL_COS 1e-12
+#define INSIDE_TOL 1e-9
+
+/* Clips the line p0 + t u (unit u) to the half-spaces h[0..n-1] other than
+ * h[i] and h[j], whose planes hold it.  False when nothing is left; else the
+ * interval is [*t_lo, *t_hi], an end infinite when nothing bounds it. */
+static bool clip_line(const halfspace *h, int n, int i, int j, vec3 p0, vec3 u, double *t_lo, double *t_hi)
+{
+    double lo = -INFINITY, hi = INFINITY, p0_len = v3_length(p0);
+    for (int k = 0; k < n; k++) {
+        if (k == i || k == j)
+            continue;
+        double a = v3_dot(h[k].n, u), b = h[k].d - v3_dot(h[k].n, p0);
+        double n2 = v3_length2(h[k].n);
+        if (a * a <= PARALLEL_COS * PARALLEL_COS * n2) {
+            /* Parallel to the line: all of it is inside, or none of it. */
+            if (b < -INSIDE_TOL * (fabs(h[k].d) + sqrt(n2) * p0_len))
+                return false;
+            continue;
+        }
+        double t = b / a; /* where the line crosses the plane */
+        if (a > 0)
+            hi = t < hi ? t : hi;
+        else
+            lo = t > lo ? t : lo;
+        if (lo > hi)
+            return false;
+    }
+    *t_lo = lo;
+    *t_hi = hi;
+    return true;
+}
+
+/* Widens [*lo, *hi] to hold the vertices of the convex polyhedron, the
+ * intersection of the half-spaces n·p <= d of h[0..n-1] (normals of any
+ * length); an empty polyhedron has none.  Returns false when the
+ * polyhedron is unbounded (or may be: its normals do not span R³).
+ *
+ * Rather than solve every triple of planes for a point and test that against
+ * every half-space (O(n⁴)), this clips the line where each pair of planes
+ * meets to the other half-spaces (O(n³)): what is left is an edge of the
+ * polyhedron, a vertex or nothing, and every vertex ends an edge.  When the
+ * normals span R³, a non-empty polyhedron is unbounded exactly when one of
+ * its edges has no end (the ray along which the simplex method finds an
+ * unbounded linear programme); when they span a plane, every edge line runs
+ * to infinity; when they span a line, there are no edges. */
+static bool add_polyhedron(vec3 *lo, vec3 *hi, const halfspace *h, int n)
+{
+    bool any_edge_line = false;
+    for (int i = 0; i < n; i++)
+        for (int j = i + 1; j < n; j++) {
+            vec3 u = v3_cross(h[i].n, h[j].n);
+            double u2 = v3_length2(u);
+            if (!(u2 > PARALLEL_SINE * PARALLEL_SINE * v3_length2(h[i].n) * v3_length2(h[j].n)))
+                continue;
+            any_edge_line = true;
+            /* The point on both planes nearest the origin:
+             * (d_i (n_j × u) + d_j (u × n_i)) / |u|², u = n_i × n_j. */
+            vec3 p0 = v3_add(v3_scale(v3_cross(h[j].n, u), h[i].d), v3_scale(v3_cross(u, h[i].n), h[j].d));
+            p0 = v3_scale(p0, 1 / u2);
+            u = v3_scale(u, 1 / sqrt(u2));
+            double t_lo, t_hi;
+            if (!clip_line(h, n, i, j, p0, u, &t_lo, &t_hi))
+                continue;
+            if (isinf(t_lo) || isinf(t_hi))
+                return false;
+            add_ball(lo, hi, v3_add(p0, v3_scale(u, t_lo)), 0);
+            add_ball(lo, hi, v3_add(p0, v3_scale(u, t_hi)), 0);
+        }
+    return any_edge_line;
+}
+
+/* Widens [*lo, *hi] to hold the points verts[first .. first+count-1]. */
+static void add_points(vec3 *lo, vec3 *hi, const vec3 *verts, int first, int count)
+{
+    for (int k = 0; k < count; k++)
+        add_ball(lo, hi, verts[first + k], 0);
+}
+
+/* Stage 07's kinds are bounded as scene.h describes them; a polyhedron that
+ * is unbounded (the reader refuses those) makes the whole box infinite, and
+ * a CSG node adds nothing of its own: its operands are primitives too. */
 void scene_bounds(const scene *s, vec3 *lo, vec3 *hi)
 {
     *lo = v3(INFINITY, INFINITY, INFINITY);
@@ -170,8 +277,38 @@ void scene_bounds(const scene *s, vec3 *lo, vec3 *hi)
             break;
         case PRIM_POLYGON:
         case PRIM_PATCH:
-            for (int k = 0; k < p->u.poly.count; k++)
-                add_ball(lo, hi, s->verts[p->u.poly.first + k], 0);
+        case PRIM_MESH: /* a glTF triangle: a patch of three vertices */
+            add_points(lo, hi, s->verts, p->u.poly.first, p->u.poly.count);
+            break;
+        case PRIM_QUADRIC:
+            /* The surface is clipped to its box (it may fill less of it). */
+            *lo = v3_min(*lo, p->u.quadric.lo);
+            *hi = v3_max(*hi, p->u.quadric.hi);
+            break;
+        case PRIM_POLYHEDRON:
+            if (!add_polyhedron(lo, hi, s->planes + p->u.polyhedron.first, p->u.polyhedron.count)) {
+                *lo = v3(-INFINITY, -INFINITY, -INFINITY);
+                *hi = v3(INFINITY, INFINITY, INFINITY);
+            }
+            break;
+        case PRIM_TORUS:
+            /* Every point is within R + r of the centre (a box tight along
+             * the axis would be smaller; this one needs no case for it). */
+            add_ball(lo, hi, p->u.torus.center, p->u.torus.R + p->u.torus.r);
+            break;
+        case PRIM_BLOB:
+            /* The field is zero outside every ball, and the threshold > 0. */
+            for (int k = 0; k < p->u.blob.count; k++) {
+                const blob_ball *b = &s->balls[p->u.blob.first + k];
+                add_ball(lo, hi, b->center, b->radius);
+            }
+            break;
+        case PRIM_BEZIER:
+            /* A Bézier patch lies in the convex hull of its control points. */
+            add_points(lo, hi, s->verts, p->u.bezier.first, 16);
+            break;
+        case PRIM_CSG:
+            /* Its operands are primitives of the scene too (in_csg). */
             break;
         default:
             assert(!"unknown primitive kind");

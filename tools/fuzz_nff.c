@@ -8,6 +8,7 @@
  * empty scene; an accepted scene is one a lesson can use without meeting a
  * NaN, an out-of-range index or a degenerate view.
  */
+#include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -53,9 +54,66 @@ static void check_prim(const scene *s, const primitive *p)
                 CHECK(fabs(v3_length(s->normals[k]) - 1) < 1e-9);
         }
         break;
+    case PRIM_QUADRIC: {
+        bool surface = false;
+        for (int k = 0; k < 10; k++) {
+            CHECK(isfinite(p->u.quadric.coef[k]));
+            surface = surface || (k < 9 && p->u.quadric.coef[k] != 0);
+        }
+        CHECK(surface);
+        CHECK(p->u.quadric.lo.x < p->u.quadric.hi.x && p->u.quadric.lo.y < p->u.quadric.hi.y &&
+              p->u.quadric.lo.z < p->u.quadric.hi.z);
+        break;
+    }
+    case PRIM_POLYHEDRON:
+        CHECK(p->u.polyhedron.count >= 4 && p->u.polyhedron.first >= 0);
+        CHECK(p->u.polyhedron.first + p->u.polyhedron.count <= s->nplanes);
+        for (int k = p->u.polyhedron.first; k < p->u.polyhedron.first + p->u.polyhedron.count; k++)
+            CHECK(fabs(v3_length(s->planes[k].n) - 1) < 1e-9 && fabs(s->planes[k].d) <= 1e30);
+        break;
+    case PRIM_TORUS:
+        CHECK(v3_is_finite(p->u.torus.center) && fabs(v3_length(p->u.torus.axis) - 1) < 1e-9);
+        CHECK(p->u.torus.R > 0 && p->u.torus.r > 0 && isfinite(p->u.torus.R) && isfinite(p->u.torus.r));
+        break;
+    case PRIM_BLOB:
+        CHECK(p->u.blob.count >= 1 && p->u.blob.first >= 0 && p->u.blob.first + p->u.blob.count <= s->nballs);
+        CHECK(p->u.blob.threshold > 0 && isfinite(p->u.blob.threshold));
+        for (int k = p->u.blob.first; k < p->u.blob.first + p->u.blob.count; k++)
+            CHECK(v3_is_finite(s->balls[k].center) && s->balls[k].radius > 0 && s->balls[k].strength != 0 &&
+                  isfinite(s->balls[k].strength));
+        break;
+    case PRIM_BEZIER:
+        CHECK(p->u.bezier.first >= 0 && p->u.bezier.first + 16 <= s->nverts);
+        for (int k = p->u.bezier.first; k < p->u.bezier.first + 16; k++)
+            CHECK(v3_is_finite(s->verts[k]));
+        break;
+    case PRIM_CSG: {
+        int self = (int)(p - s->prims);
+        CHECK(p->u.csg.op == CSG_UNION || p->u.csg.op == CSG_INTERSECTION || p->u.csg.op == CSG_DIFFERENCE);
+        CHECK(p->u.csg.left >= 0 && p->u.csg.left < p->u.csg.right && p->u.csg.right < self);
+        CHECK(s->prims[p->u.csg.left].in_csg && s->prims[p->u.csg.right].in_csg);
+        CHECK(PRIM_SOLID_KINDS & PRIM_BIT(s->prims[p->u.csg.left].kind));
+        CHECK(PRIM_SOLID_KINDS & PRIM_BIT(s->prims[p->u.csg.right].kind));
+        break;
+    }
     default:
         CHECK(!"unknown kind");
     }
+}
+
+/* Every in_csg primitive is the operand of exactly one csg node. */
+static void check_csg_operands(const scene *s)
+{
+    int *uses = calloc((size_t)s->nprims + 1, sizeof *uses);
+    CHECK(uses != NULL);
+    for (int i = 0; i < s->nprims; i++)
+        if (s->prims[i].kind == PRIM_CSG) {
+            uses[s->prims[i].u.csg.left]++;
+            uses[s->prims[i].u.csg.right]++;
+        }
+    for (int i = 0; i < s->nprims; i++)
+        CHECK(uses[i] == (s->prims[i].in_csg ? 1 : 0));
+    free(uses);
 }
 
 static void check_accepted(const scene *s)
@@ -68,6 +126,7 @@ static void check_accepted(const scene *s)
         CHECK(v3_is_finite(scene_light_color(s, i)));
     for (int i = 0; i < s->nprims; i++)
         check_prim(s, &s->prims[i]);
+    check_csg_operands(s);
     vec3 lo, hi;
     scene_bounds(s, &lo, &hi);
     CHECK(s->nprims == 0 || (v3_is_finite(lo) && v3_is_finite(hi)));

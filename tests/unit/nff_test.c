@@ -45,7 +45,7 @@ static void refuse(const char *text, const char *message)
     cr_assert_str_eq(err, message, "--- input:\n%s", text);
     /* Nothing is left allocated in a refused scene. */
     cr_assert(s.prims == NULL && s.verts == NULL && s.normals == NULL && s.lights == NULL &&
-              s.materials == NULL && s.nprims == 0);
+              s.materials == NULL && s.planes == NULL && s.balls == NULL && s.nprims == 0);
 }
 
 static void assert_vec(vec3 v, double x, double y, double z)
@@ -883,5 +883,605 @@ Test(scene, bounds_cover_every_kind)
     scene_bounds(&s, &lo, &hi);
     assert_vec(lo, -7, -2, -9);
     assert_vec(hi, 11, 8, 2);
+    scene_free(&s);
+}
+
+/* ------------------------------------------------------------ stage 07's surfaces: accepted */
+
+static void assert_near(vec3 v, double x, double y, double z, double tol)
+{
+    cr_assert(fabs(v.x - x) <= tol && fabs(v.y - y) <= tol && fabs(v.z - z) <= tol,
+              "(%.17g %.17g %.17g) != (%g %g %g) within %g", v.x, v.y, v.z, x, y, z, tol);
+}
+
+Test(nff, quadric_is_read_with_its_box)
+{
+    scene s;
+    accept(VIEW "quadric 1 2 3 4 5 6 7 8 9 -10\n-1 -2 -3  1 2 3\n", &s);
+    cr_assert_eq(s.nprims, 1);
+    const primitive *p = &s.prims[0];
+    cr_assert_eq(p->kind, PRIM_QUADRIC);
+    for (int k = 0; k < 9; k++)
+        cr_assert_eq(p->u.quadric.coef[k], k + 1);
+    cr_assert_eq(p->u.quadric.coef[9], -10);
+    assert_vec(p->u.quadric.lo, -1, -2, -3);
+    assert_vec(p->u.quadric.hi, 1, 2, 3);
+    cr_assert(p->line == 8 && p->material == 0 && !p->in_csg);
+    scene_free(&s);
+}
+
+Test(nff, quadric_with_only_linear_terms_is_a_plane_and_accepted)
+{
+    scene s;
+    accept(VIEW "quadric 0 0 0 0 0 0 0 0 1 0 -1 -1 -1 1 1 1\n", &s);
+    cr_assert_eq(s.prims[0].u.quadric.coef[8], 1);
+    scene_free(&s);
+}
+
+Test(nff, box_is_a_polyhedron_of_six_unit_half_spaces)
+{
+    scene s;
+    accept(VIEW "box -1 -2 -3 4 5 6\n", &s);
+    cr_assert_eq(s.nprims, 1);
+    const primitive *p = &s.prims[0];
+    cr_assert_eq(p->kind, PRIM_POLYHEDRON);
+    cr_assert(p->u.polyhedron.first == 0 && p->u.polyhedron.count == 6 && s.nplanes == 6);
+    /* -x, +x, -y, +y, -z, +z; n·p <= d */
+    static const double want[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 4},  {0, -1, 0, 2},
+                                      {0, 1, 0, 5},  {0, 0, -1, 3}, {0, 0, 1, 6}};
+    for (int k = 0; k < 6; k++) {
+        assert_vec(s.planes[k].n, want[k][0], want[k][1], want[k][2]);
+        cr_assert_eq(s.planes[k].d, want[k][3], "plane %d", k);
+    }
+    cr_assert(p->line == 8 && !p->in_csg);
+    scene_free(&s);
+}
+
+Test(nff, polyhedron_normals_and_distances_are_normalised_together)
+{
+    scene s;
+    accept(VIEW "s 0 0 0 1\nbox 0 0 0 1 1 1\n"
+                "polyhedron 4\n0 0 -2 0\n0 -3 0 0\n-0.5 0 0 0\n1 1 1 3\n",
+           &s);
+    cr_assert_eq(s.nprims, 3);
+    const primitive *p = &s.prims[2];
+    cr_assert_eq(p->kind, PRIM_POLYHEDRON);
+    cr_assert(p->u.polyhedron.first == 6 && p->u.polyhedron.count == 4 && s.nplanes == 10);
+    cr_assert_eq(p->line, 10);
+    const halfspace *h = s.planes + 6;
+    assert_vec(h[0].n, 0, 0, -1);
+    assert_vec(h[1].n, 0, -1, 0);
+    assert_vec(h[2].n, -1, 0, 0);
+    cr_assert(h[0].d == 0 && h[1].d == 0 && h[2].d == 0);
+    double k = 1 / sqrt(3);
+    assert_near(h[3].n, k, k, k, 1e-15);
+    cr_assert(fabs(h[3].d - 3 * k) < 1e-15);
+    scene_free(&s);
+}
+
+Test(nff, tiny_and_huge_normals_are_normalised_without_underflow)
+{
+    /* |n|² of (1e-200, ...) underflows to 0 and of (1e30, ...) squares
+     * to 1e60: neither may break the unit normal. */
+    scene s;
+    accept(VIEW "polyhedron 4\n-1e-200 0 0 0\n0 -1e30 0 0\n0 0 -3e-310 0\n1e-200 1e-200 1e-200 1e-200\n"
+                "torus 0 0 0 0 4e-320 0 1 0.5\n",
+           &s);
+    assert_vec(s.planes[0].n, -1, 0, 0);
+    assert_vec(s.planes[1].n, 0, -1, 0);
+    assert_vec(s.planes[2].n, 0, 0, -1);
+    double k = 1 / sqrt(3);
+    assert_near(s.planes[3].n, k, k, k, 1e-15);
+    cr_assert(fabs(s.planes[3].d - k) < 1e-15);
+    assert_vec(s.prims[1].u.torus.axis, 0, 1, 0);
+    scene_free(&s);
+}
+
+Test(nff, torus_axis_is_normalised)
+{
+    scene s;
+    accept(VIEW "torus 1 2 3  3 0 4  2 0.5\ntorus\n0 0 0\n0 0 -7\n2 1\n", &s);
+    cr_assert_eq(s.nprims, 2);
+    const primitive *p = &s.prims[0];
+    cr_assert_eq(p->kind, PRIM_TORUS);
+    assert_vec(p->u.torus.center, 1, 2, 3);
+    assert_near(p->u.torus.axis, 0.6, 0, 0.8, 2e-16);
+    cr_assert(p->u.torus.R == 2 && p->u.torus.r == 0.5 && p->line == 8);
+    assert_vec(s.prims[1].u.torus.axis, 0, 0, -1);
+    cr_assert(s.prims[1].u.torus.R == 2 && s.prims[1].u.torus.r == 1 && s.prims[1].line == 9);
+    scene_free(&s);
+}
+
+Test(nff, blob_balls_are_read_and_negative_strength_subtracts)
+{
+    scene s;
+    accept(VIEW "blob 0.5 1\n0 0 0 1 1\nblob 0.25 3\n1 2 3 0.5 2\n4 5 6 1.5 -1\n7 8 9 2 0.125\n", &s);
+    cr_assert_eq(s.nprims, 2);
+    cr_assert_eq(s.nballs, 4);
+    const primitive *p = &s.prims[1];
+    cr_assert_eq(p->kind, PRIM_BLOB);
+    cr_assert(p->u.blob.first == 1 && p->u.blob.count == 3 && p->u.blob.threshold == 0.25);
+    cr_assert_eq(p->line, 10);
+    assert_vec(s.balls[1].center, 1, 2, 3);
+    cr_assert(s.balls[1].radius == 0.5 && s.balls[1].strength == 2);
+    assert_vec(s.balls[2].center, 4, 5, 6);
+    cr_assert(s.balls[2].radius == 1.5 && s.balls[2].strength == -1);
+    cr_assert(s.balls[3].radius == 2 && s.balls[3].strength == 0.125);
+    cr_assert(s.prims[0].u.blob.first == 0 && s.prims[0].u.blob.count == 1);
+    scene_free(&s);
+}
+
+/* The 16 control points of a test patch, point k = (k % 4, k / 4, k). */
+static void bezier_text(char *buf, size_t cap, const char *before)
+{
+    size_t n = (size_t)snprintf(buf, cap, VIEW "%sbezier\n", before);
+    for (int k = 0; k < 16; k++)
+        n += (size_t)snprintf(buf + n, cap - n, "%d %d %d%s", k % 4, k / 4, k, k % 4 == 3 ? "\n" : "  ");
+}
+
+Test(nff, bezier_control_points_are_vertices_row_by_row)
+{
+    char text[1024];
+    bezier_text(text, sizeof text, "p 3\n0 0 0\n1 0 0\n0 1 0\n");
+    scene s;
+    accept(text, &s);
+    cr_assert_eq(s.nprims, 2);
+    const primitive *p = &s.prims[1];
+    cr_assert_eq(p->kind, PRIM_BEZIER);
+    cr_assert_eq(p->u.bezier.first, 3);
+    cr_assert_eq(s.nverts, 3 + 16);
+    cr_assert_eq(p->line, 12);
+    for (int k = 0; k < 16; k++) {
+        assert_vec(s.verts[3 + k], k % 4, k / 4, k);
+        assert_vec(s.normals[3 + k], 0, 0, 0);
+    }
+    scene_free(&s);
+}
+
+Test(nff, csg_operands_come_first_then_the_node)
+{
+    scene s;
+    accept(VIEW "s 9 9 9 1\ncsg difference\n  s 0 0 0 1\n  box -1 -1 -1 0 0 0\ns 5 5 5 1\n", &s);
+    cr_assert_eq(s.nprims, 5);
+    const primitive *p = s.prims;
+    cr_assert(p[0].kind == PRIM_SPHERE && !p[0].in_csg);
+    cr_assert(p[1].kind == PRIM_SPHERE && p[1].in_csg && p[1].line == 10);
+    cr_assert(p[2].kind == PRIM_POLYHEDRON && p[2].in_csg && p[2].line == 11);
+    cr_assert_eq(p[3].kind, PRIM_CSG);
+    cr_assert(p[3].u.csg.op == CSG_DIFFERENCE && p[3].u.csg.left == 1 && p[3].u.csg.right == 2);
+    cr_assert(!p[3].in_csg && p[3].line == 9);
+    cr_assert(p[4].kind == PRIM_SPHERE && !p[4].in_csg && p[4].line == 12);
+    scene_free(&s);
+}
+
+Test(nff, csg_nests_in_prefix_notation)
+{
+    /* (sphere ∩ torus) ∪ (quadric − polyhedron), on one line */
+    scene s;
+    accept(VIEW "csg union csg intersection s 0 0 0 1 torus 0 0 0 0 1 0 1 0.25 "
+                "csg difference quadric 1 1 1 0 0 0 0 0 0 -1 -2 -2 -2 2 2 2 "
+                "polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 1\n",
+           &s);
+    cr_assert_eq(s.nprims, 7);
+    const primitive *p = s.prims;
+    static const prim_kind kinds[7] = {PRIM_SPHERE, PRIM_TORUS, PRIM_CSG, PRIM_QUADRIC, PRIM_POLYHEDRON,
+                                       PRIM_CSG, PRIM_CSG};
+    for (int i = 0; i < 7; i++) {
+        cr_assert_eq(p[i].kind, kinds[i], "prim %d", i);
+        cr_assert_eq(p[i].in_csg, i != 6, "prim %d", i);
+        cr_assert_eq(p[i].line, 8);
+    }
+    cr_assert(p[2].u.csg.op == CSG_INTERSECTION && p[2].u.csg.left == 0 && p[2].u.csg.right == 1);
+    cr_assert(p[5].u.csg.op == CSG_DIFFERENCE && p[5].u.csg.left == 3 && p[5].u.csg.right == 4);
+    cr_assert(p[6].u.csg.op == CSG_UNION && p[6].u.csg.left == 2 && p[6].u.csg.right == 5);
+    scene_free(&s);
+}
+
+Test(nff, csg_nests_64_deep)
+{
+    /* csg union csg union ... s s ... s: 64 nodes, 65 spheres */
+    char text[4096];
+    size_t n = (size_t)snprintf(text, sizeof text, VIEW);
+    for (int i = 0; i < 64; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "csg union\n");
+    for (int i = 0; i < 65; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "s %d 0 0 1\n", i);
+    scene s;
+    accept(text, &s);
+    cr_assert_eq(s.nprims, 129);
+    const primitive *root = &s.prims[128];
+    cr_assert(root->kind == PRIM_CSG && !root->in_csg && root->line == 8);
+    /* The innermost node combines the first two spheres. */
+    cr_assert(s.prims[2].kind == PRIM_CSG && s.prims[2].u.csg.left == 0 && s.prims[2].u.csg.right == 1);
+    cr_assert_eq(s.prims[2].line, 71);
+    scene_free(&s);
+}
+
+Test(nff, new_primitives_take_the_current_material)
+{
+    char text[2048];
+    bezier_text(text, sizeof text,
+                "quadric 1 1 1 0 0 0 0 0 0 -1 -1 -1 -1 1 1 1\n"
+                "f 1 0 0 1 0 0 0 1\n"
+                "box 0 0 0 1 1 1\npolyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 1\ntorus 0 0 0 0 1 0 1 0.5\n"
+                "blob 1 1 0 0 0 1 2\ncsg union s 0 0 0 1 s 1 0 0 1\n"
+                "f 0 1 0 1 0 0 0 1\n");
+    scene s;
+    accept(text, &s);
+    /* quadric; box, polyhedron, torus, blob, s, s, csg; bezier */
+    cr_assert_eq(s.nprims, 9);
+    cr_assert_eq(s.nmaterials, 3);
+    cr_assert_eq(s.prims[0].material, 0); /* before any `f`: the default white */
+    for (int i = 1; i < 8; i++)
+        cr_assert_eq(s.prims[i].material, 1, "prim %d (%s)", i, prim_kind_name(s.prims[i].kind));
+    cr_assert_eq(s.prims[7].kind, PRIM_CSG);
+    cr_assert_eq(s.prims[8].kind, PRIM_BEZIER);
+    cr_assert_eq(s.prims[8].material, 2);
+    scene_free(&s);
+}
+
+/* ------------------------------------------------------------ stage 07's surfaces: refused */
+
+Test(nff, quadric_without_surface)
+{
+    refuse(VIEW "quadric 0 0 0 0 0 0 0 0 0 -1  -1 -1 -1 1 1 1\n",
+           "t.nff:8: quadric has no surface: a .. i are all zero");
+}
+
+Test(nff, quadric_box_empty)
+{
+    refuse(VIEW "quadric 1 1 1 0 0 0 0 0 0 -1\n-1 -1 -1\n1 -1 1\n",
+           "t.nff:10: quadric clip box is empty: y from -1 to -1 (the min must be below the max)");
+    refuse(VIEW "quadric 1 1 1 0 0 0 0 0 0 -1  -1 -1 2  1 1 1\n",
+           "t.nff:8: quadric clip box is empty: z from 2 to 1 (the min must be below the max)");
+}
+
+Test(nff, quadric_too_few_numbers)
+{
+    refuse(VIEW "quadric 1 1 1 0 0 0 0 0 0 -1  -1 -1 -1 1 1\ns 0 0 0 1\n",
+           "t.nff:9: too few numbers for 'quadric' (expects 16: a .. j, then xmin ymin zmin xmax ymax zmax)");
+}
+
+Test(nff, box_empty)
+{
+    refuse(VIEW "box 0 0 0 1 1 1\nbox 1 0 0\n0 1 1\n",
+           "t.nff:10: box is empty: x from 1 to 0 (the min must be below the max)");
+    refuse(VIEW "box 0 0 0 1 0 1\n", "t.nff:8: box is empty: y from 0 to 0 (the min must be below the max)");
+}
+
+Test(nff, box_nan)
+{
+    refuse(VIEW "box 0 0 0 1 nan 1\n", "t.nff:8: 'nan' is not a finite number");
+}
+
+Test(nff, polyhedron_count)
+{
+    refuse(VIEW "polyhedron 3\n1 0 0 1\n0 1 0 1\n0 0 1 1\n",
+           "t.nff:8: a polyhedron needs at least 4 half-spaces (got 3)");
+    refuse(VIEW "polyhedron 1001\n", "t.nff:8: half-space count 1001 is too large (at most 1000)");
+    refuse(VIEW "polyhedron 4.5\n", "t.nff:8: half-space count 4.5 is not a whole number");
+    refuse(VIEW "polyhedron\ns 0 0 0 1\n",
+           "t.nff:9: too few numbers for 'polyhedron' (expects a half-space count, then 4 numbers a half-space)");
+    refuse(VIEW "polyhedron 4\n1 0 0 1\n0 1 0 1\n",
+           "t.nff:10: truncated file: too few numbers for 'polyhedron' "
+           "(expects 17: a count, then 4 half-spaces of 4 numbers)");
+}
+
+Test(nff, polyhedron_zero_normal)
+{
+    refuse(VIEW "polyhedron 4\n-1 0 0 0\n0 -1 0 0\n0 0 0\n1\n1 1 1 1\n",
+           "t.nff:11: polyhedron half-space 3 has a zero normal");
+}
+
+Test(nff, polyhedron_plane_too_far)
+{
+    refuse(VIEW "polyhedron 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1 0\n1e-10 1e-10 1e-10 1e25\n",
+           "t.nff:12: polyhedron half-space 4 lies beyond 1e30 of the origin (d / |n| = 5.7735e+34)");
+    /* d / |n| overflows to Inf */
+    refuse(VIEW "polyhedron 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1 0\n1e-300 1e-300 1e-300 1e30\n",
+           "t.nff:12: polyhedron half-space 4 lies beyond 1e30 of the origin (d / |n| = inf)");
+}
+
+Test(nff, polyhedron_empty)
+{
+    refuse(VIEW "polyhedron 6\n1 0 0 0\n-1 0 0 -1\n0 1 0 1\n0 -1 0 1\n0 0 1 1\n0 0 -1 1\n",
+           "t.nff:8: polyhedron is empty: no point lies in all of its 6 half-spaces");
+    /* a tetrahedron x, y, z >= 0, x + y + z <= -1 */
+    refuse(VIEW "polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 -1\n",
+           "t.nff:8: polyhedron is empty: no point lies in all of its 4 half-spaces");
+}
+
+Test(nff, polyhedron_unbounded)
+{
+    static const char *const msg = "t.nff:8: polyhedron is unbounded: its half-spaces do not enclose a finite solid";
+    /* a box without its top */
+    refuse(VIEW "polyhedron 5\n1 0 0 1\n-1 0 0 1\n0 1 0 1\n0 -1 0 1\n0 0 -1 1\n", msg);
+    /* a prism along (1, 1, 1): every axis direction ±x, ±y, ±z meets some
+     * normal with n·u > 0, yet (1, 1, 1) meets none */
+    refuse(VIEW "polyhedron 4\n1 -1 0 1\n0 1 -1 1\n-1 0 1 1\n1 1 -2 5\n", msg);
+    /* normals along one line: a slab */
+    refuse(VIEW "polyhedron 4\n1 0 0 1\n-1 0 0 1\n2 0 0 3\n-1 0 0 5\n", msg);
+    /* a cone: the corner x, y, z <= 0 with a plane through its apex */
+    refuse(VIEW "polyhedron 4\n1 0 0 0\n0 1 0 0\n0 0 1 0\n1 1 1 0\n", msg);
+}
+
+Test(nff, polyhedron_beyond_1e30)
+{
+    /* Every plane within 1e30 of the origin, the vertex (1e31, 0, 0) not. */
+    refuse(VIEW "polyhedron 4\n-1 0 0 0\n0 -1 0 0\n0 0 -1 0\n0.1 1 1 1e30\n",
+           "t.nff:8: polyhedron reaches beyond 1e30 of the origin");
+}
+
+Test(nff, torus_refusals)
+{
+    refuse(VIEW "torus 0 0 0\n0 0 0\n1 0.5\n", "t.nff:9: torus axis is the zero vector");
+    refuse(VIEW "torus 0 0 0 0 1 0\n0\n0.5\n", "t.nff:9: torus radius R (centre to tube) must be > 0 (got 0)");
+    refuse(VIEW "torus 0 0 0 0 1 0 -2 0.5\n", "t.nff:8: torus radius R (centre to tube) must be > 0 (got -2)");
+    refuse(VIEW "torus 0 0 0 0 1 0 1\n0\n", "t.nff:9: torus tube radius r must be > 0 (got 0)");
+    refuse(VIEW "torus 0 0 0 0 1 0 1 -0.5\n", "t.nff:8: torus tube radius r must be > 0 (got -0.5)");
+    /* the torus lesson's quartic also vanishes on a spindle torus' inner
+     * "lemon", so horn (r = R) and spindle (r > R) tori are refused */
+    refuse(VIEW "torus 0 0 0 0 1 0 1 1\n",
+           "t.nff:8: torus tube radius r (1) must be below R (1): a horn or spindle torus intersects itself");
+    refuse(VIEW "torus 0 0 0 0 1 0 1 2\n",
+           "t.nff:8: torus tube radius r (2) must be below R (1): a horn or spindle torus intersects itself");
+    refuse(VIEW "torus 0 0 0 0 1 0 1\n", "t.nff:8: truncated file: too few numbers for 'torus' (expects 8: centre, axis, R, r)");
+}
+
+Test(nff, blob_refusals)
+{
+    refuse(VIEW "blob 0 1\n0 0 0 1 1\n", "t.nff:8: blob threshold must be > 0 (got 0)");
+    refuse(VIEW "blob -1 1\n0 0 0 1 1\n", "t.nff:8: blob threshold must be > 0 (got -1)");
+    refuse(VIEW "blob 0.5 0\n", "t.nff:8: a blob needs at least 1 ball (got 0)");
+    refuse(VIEW "blob 0.5 10001\n", "t.nff:8: ball count 10001 is too large (at most 10000)");
+    refuse(VIEW "blob 0.5 1.5\n", "t.nff:8: ball count 1.5 is not a whole number");
+    refuse(VIEW "blob 0.5 2\n0 0 0 1 1\n0 0 0 0 1\n", "t.nff:10: blob ball 2: radius must be > 0 (got 0)");
+    refuse(VIEW "blob 0.5 2\n0 0 0 1 1\n0 0 0 1 0\n",
+           "t.nff:10: blob ball 2: strength must not be 0 (a negative one subtracts)");
+    refuse(VIEW "blob 0.5 1\n0 0 0 1 inf\n", "t.nff:9: 'inf' is not a finite number");
+    refuse(VIEW "blob 0.5\ns 0 0 0 1\n",
+           "t.nff:9: too few numbers for 'blob' (expects a threshold and a ball count, then 5 numbers a ball)");
+    refuse(VIEW "blob 0.5 2\n0 0 0 1 1\n",
+           "t.nff:9: truncated file: too few numbers for 'blob' (expects 12: a threshold, a count, then 2 balls of 5 "
+           "numbers)");
+}
+
+Test(nff, bezier_refusals)
+{
+    char text[1024];
+    size_t n = (size_t)snprintf(text, sizeof text, VIEW "bezier\n");
+    for (int k = 0; k < 16; k++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "1 2 3\n");
+    refuse(text, "t.nff:8: bezier patch has all 16 control points at one place (no surface)");
+    n = (size_t)snprintf(text, sizeof text, VIEW "bezier\n");
+    for (int k = 0; k < 15; k++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "%d 0 0\n", k);
+    refuse(text, "t.nff:23: truncated file: too few numbers for 'bezier' (expects 48: 16 control points of 3 numbers)");
+    snprintf(text + n, sizeof text - n, "s 0 0 0 1\n");
+    refuse(text, "t.nff:24: too few numbers for 'bezier' (expects 48: 16 control points of 3 numbers)");
+}
+
+Test(nff, csg_needs_an_operation)
+{
+    refuse(VIEW "csg xor s 0 0 0 1 s 1 0 0 1\n", "t.nff:8: csg needs union, intersection or difference, not 'xor'");
+    refuse(VIEW "csg s 0 0 0 1 s 1 0 0 1\n", "t.nff:8: csg needs union, intersection or difference, not 's'");
+    refuse(VIEW "csg\n", "t.nff:8: truncated file: 'csg' needs union, intersection or difference");
+}
+
+Test(nff, csg_operands_must_be_solids)
+{
+    refuse(VIEW "csg union s 0 0 0 1\np 3 0 0 0 1 0 0 0 1 0\n",
+           "t.nff:9: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'p'");
+    refuse(VIEW "csg union\npp 3\n", "t.nff:9: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'pp'");
+    refuse(VIEW "csg union c 0 0 0 1 0 1 0 1 s 0 0 0 1\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'c'");
+    refuse(VIEW "csg intersection s 0 0 0 1 blob 1 1 0 0 0 1 2\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'blob'");
+    refuse(VIEW "csg intersection bezier\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'bezier'");
+    refuse(VIEW "csg union s 0 0 0 1 l 0 0 0\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'l'");
+    refuse(VIEW "csg union s 0 0 0 1 v\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'v'");
+    refuse(VIEW "csg union 1 s 0 0 0 1\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not '1'");
+    refuse(VIEW "csg union sphere 0 0 0 1\n",
+           "t.nff:8: csg needs two solids (s, quadric, box, polyhedron, torus, csg), not 'sphere'");
+}
+
+Test(nff, csg_operand_with_a_number_too_many)
+{
+    refuse(VIEW "csg union s 0 0 0 1 2 s 0 0 0 1\n", "t.nff:8: too many numbers for 's' (expects 4)");
+    refuse(VIEW "csg union s 0 0 0 1 s 0 0 0 1\n3\n", "t.nff:9: too many numbers for 's' (expects 4)");
+}
+
+Test(nff, csg_refuses_a_material_inside)
+{
+    refuse(VIEW "csg union s 0 0 0 1\nf 1 0 0 1 0 0 0 1\ns 1 0 0 1\n",
+           "t.nff:9: 'f' inside a csg: its solids take the material current at 'csg' (give 'f' before it)");
+}
+
+Test(nff, csg_truncated)
+{
+    refuse(VIEW "csg union\ns 0 0 0 1\n",
+           "t.nff:9: truncated file: the csg on line 8 needs two solids (s, quadric, box, polyhedron, torus, csg)");
+    refuse(VIEW "csg union\ncsg difference s 0 0 0 1 s 1 0 0 1\n# end\n",
+           "t.nff:10: truncated file: the csg on line 8 needs two solids (s, quadric, box, polyhedron, torus, csg)");
+    refuse(VIEW "csg union s 0 0 0 1 s 0 0\n", "t.nff:8: truncated file: too few numbers for 's' (expects 4)");
+}
+
+Test(nff, csg_operand_checked_like_any_primitive)
+{
+    refuse(VIEW "csg union s 0 0 0 1 torus 0 0 0 0 0 0 1 0.5\n", "t.nff:8: torus axis is the zero vector");
+    refuse(VIEW "csg union s 0 0 0 -1 s 0 0 0 1\n", "t.nff:8: sphere radius must be > 0 (got -1)");
+}
+
+Test(nff, csg_nested_too_deep)
+{
+    char text[4096];
+    size_t n = (size_t)snprintf(text, sizeof text, VIEW);
+    for (int i = 0; i < 65; i++)
+        n += (size_t)snprintf(text + n, sizeof text - n, "csg union\n");
+    refuse(text, "t.nff:72: csg nested more than 64 deep");
+}
+
+/* ------------------------------------------------------------ stage 07's surfaces: the scene model */
+
+Test(scene, new_kind_names_and_stages)
+{
+    static const struct { prim_kind k; const char *name; } kinds[] = {
+        {PRIM_QUADRIC, "quadric"}, {PRIM_POLYHEDRON, "polyhedron"}, {PRIM_TORUS, "torus"},
+        {PRIM_BLOB, "blob"},       {PRIM_BEZIER, "bezier patch"},   {PRIM_CSG, "csg"},
+        {PRIM_MESH, "gltf mesh"},
+    };
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        cr_assert_str_eq(prim_kind_name(kinds[i].k), kinds[i].name);
+        cr_assert_str_eq(prim_kind_stage(kinds[i].k), "07_surfaces");
+    }
+}
+
+Test(scene, check_kinds_refuses_stage_07_kinds_before_07)
+{
+    scene s;
+    char err[256];
+    accept(VIEW "s 0 0 0 1\n\ntorus 0 0 0 0 1 0 1 0.5\n", &s);
+    cr_assert_neq(scene_check_kinds(&s, PRIM_NFF_KINDS, err, sizeof err), 0);
+    cr_assert_str_eq(err, "t.nff:10: torus is introduced in stage 07_surfaces");
+    cr_assert_eq(scene_check_kinds(&s, PRIM_ALL_KINDS, err, sizeof err), 0);
+    scene_free(&s);
+
+    /* A csg of spheres: the spheres would pass, the node does not. */
+    accept(VIEW "s 0 0 0 1\ncsg union\ns 0 0 0 1\ns 1 0 0 1\n", &s);
+    cr_assert_neq(scene_check_kinds(&s, PRIM_NFF_KINDS, err, sizeof err), 0);
+    cr_assert_str_eq(err, "t.nff:9: csg is introduced in stage 07_surfaces");
+    scene_free(&s);
+
+    accept(VIEW "box 0 0 0 1 1 1\n", &s);
+    cr_assert_neq(scene_check_kinds(&s, PRIM_NFF_KINDS, err, sizeof err), 0);
+    cr_assert_str_eq(err, "t.nff:8: polyhedron is introduced in stage 07_surfaces");
+    scene_free(&s);
+}
+
+Test(scene, add_halfspace_and_ball_grow_with_consecutive_indices)
+{
+    scene s;
+    scene_init(&s);
+    for (int i = 0; i < 1000; i++) {
+        cr_assert_eq(scene_add_halfspace(&s, (halfspace){v3(1, 0, 0), i}), i);
+        cr_assert_eq(scene_add_ball(&s, (blob_ball){v3(i, 0, 0), 1, 2}), i);
+    }
+    cr_assert(s.nplanes == 1000 && s.nballs == 1000 && s.cap_planes >= 1000 && s.cap_balls >= 1000);
+    cr_assert(s.planes[999].d == 999 && s.balls[999].center.x == 999 && s.balls[999].strength == 2);
+    scene_free(&s);
+    cr_assert(s.planes == NULL && s.balls == NULL && s.nplanes == 0 && s.nballs == 0);
+}
+
+/* The box of the scene `text` (VIEW prepended). */
+static void bounds_of(const char *text, vec3 *lo, vec3 *hi)
+{
+    char buf[2048];
+    snprintf(buf, sizeof buf, VIEW "%s", text);
+    scene s;
+    accept(buf, &s);
+    scene_bounds(&s, lo, hi);
+    scene_free(&s);
+}
+
+Test(scene, bounds_of_quadric_box_torus_blob)
+{
+    vec3 lo, hi;
+    bounds_of("quadric 1 1 1 0 0 0 0 0 0 -1 -1 -2 -3 4 5 6\n", &lo, &hi);
+    assert_vec(lo, -1, -2, -3);
+    assert_vec(hi, 4, 5, 6);
+    bounds_of("box -1 -2 -3 4 5 6\n", &lo, &hi);
+    assert_vec(lo, -1, -2, -3);
+    assert_vec(hi, 4, 5, 6);
+    /* conservatively centre ± (R + r), whatever the axis */
+    bounds_of("torus 1 2 3 0 0 1 2 0.5\n", &lo, &hi);
+    assert_vec(lo, -1.5, -0.5, 0.5);
+    assert_vec(hi, 3.5, 4.5, 5.5);
+    /* each ball's centre ± radius, negative ones too */
+    bounds_of("blob 0.5 2\n0 0 0 1 1\n3 0 0 0.5 -1\n", &lo, &hi);
+    assert_vec(lo, -1, -1, -1);
+    assert_vec(hi, 3.5, 1, 1);
+}
+
+Test(scene, bounds_of_polyhedra_are_the_boxes_of_their_vertices)
+{
+    vec3 lo, hi;
+    /* the corner tetrahedron (0 0 0) (2 0 0) (0 2 0) (0 0 2) */
+    bounds_of("polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 2\n", &lo, &hi);
+    assert_near(lo, 0, 0, 0, 1e-15);
+    assert_near(hi, 2, 2, 2, 1e-15);
+    /* the octahedron |x| + |y| + |z| <= 1, four planes at each vertex */
+    bounds_of("polyhedron 8\n 1 1 1 1\n 1 1 -1 1\n 1 -1 1 1\n 1 -1 -1 1\n"
+              "-1 1 1 1\n-1 1 -1 1\n-1 -1 1 1\n-1 -1 -1 1\n",
+              &lo, &hi);
+    assert_near(lo, -1, -1, -1, 1e-15);
+    assert_near(hi, 1, 1, 1, 1e-15);
+    /* a unit cube with every plane given twice and a redundant cut that
+     * only touches a corner (x + y + z <= 3) */
+    bounds_of("polyhedron 13\n1 0 0 1\n-1 0 0 0\n0 1 0 1\n0 -1 0 0\n0 0 1 1\n0 0 -1 0\n"
+              "2 0 0 2\n-2 0 0 0\n0 2 0 2\n0 -2 0 0\n0 0 2 2\n0 0 -2 0\n1 1 1 3\n",
+              &lo, &hi);
+    assert_near(lo, 0, 0, 0, 1e-15);
+    assert_near(hi, 1, 1, 1, 1e-15);
+    /* a cube cut by x + y + z <= 0.5: a corner tetrahedron again */
+    bounds_of("box 0 0 0 1 1 1\n", &lo, &hi);
+    bounds_of("polyhedron 7 1 0 0 1 -1 0 0 0 0 1 0 1 0 -1 0 0 0 0 1 1 0 0 -1 0 1 1 1 0.5\n", &lo, &hi);
+    assert_near(lo, 0, 0, 0, 1e-15);
+    assert_near(hi, 0.5, 0.5, 0.5, 1e-15);
+}
+
+Test(scene, bounds_of_polyhedra_built_by_hand)
+{
+    /* scene.h lets normals be of any length; an empty polyhedron adds
+     * nothing, an unbounded one makes the box infinite. */
+    scene s;
+    scene_init(&s);
+    static const halfspace cube[6] = {{{-2, 0, 0}, 0}, {{2, 0, 0}, 2}, {{0, -3, 0}, 0},
+                                      {{0, 3, 0}, 3},  {{0, 0, -4}, 0}, {{0, 0, 4}, 4}};
+    for (int k = 0; k < 6; k++)
+        scene_add_halfspace(&s, cube[k]);
+    scene_add_prim(&s, (primitive){.kind = PRIM_POLYHEDRON, .u.polyhedron = {0, 6}});
+    vec3 lo, hi;
+    scene_bounds(&s, &lo, &hi);
+    assert_near(lo, 0, 0, 0, 1e-15);
+    assert_near(hi, 1, 1, 1, 1e-15);
+    /* the same cube with x <= -1 as well: empty */
+    scene_add_halfspace(&s, (halfspace){v3(1, 0, 0), -1});
+    s.prims[0].u.polyhedron.count = 7;
+    scene_bounds(&s, &lo, &hi);
+    cr_assert(lo.x > hi.x && lo.y > hi.y && lo.z > hi.z);
+    /* the cube without its top: unbounded */
+    s.prims[0].u.polyhedron.count = 5;
+    scene_bounds(&s, &lo, &hi);
+    cr_assert(isinf(lo.x) && lo.x < 0 && isinf(hi.z) && hi.z > 0);
+    scene_free(&s);
+}
+
+Test(scene, bounds_of_bezier_csg_and_mesh)
+{
+    vec3 lo, hi;
+    char text[1024];
+    bezier_text(text, sizeof text, "");
+    bounds_of(text + strlen(VIEW), &lo, &hi);
+    assert_vec(lo, 0, 0, 0);
+    assert_vec(hi, 3, 3, 15);
+    /* a csg node adds nothing of its own: its operands are primitives */
+    bounds_of("csg intersection s 0 0 0 1 s 10 0 0 2\n", &lo, &hi);
+    assert_vec(lo, -1, -2, -2);
+    assert_vec(hi, 12, 2, 2);
+    /* a glTF triangle: three vertices (u.poly, as a patch) */
+    scene s;
+    scene_init(&s);
+    scene_add_vertex(&s, v3(9, 9, 9), v3(0, 0, 1)); /* not the mesh's */
+    scene_add_vertex(&s, v3(1, 2, 3), v3(0, 0, 1));
+    scene_add_vertex(&s, v3(-1, 5, 0), v3(0, 0, 1));
+    scene_add_vertex(&s, v3(0, 0, 7), v3(0, 0, 1));
+    scene_add_prim(&s, (primitive){.kind = PRIM_MESH, .u.poly = {1, 3}});
+    scene_bounds(&s, &lo, &hi);
+    assert_vec(lo, -1, 0, 0);
+    assert_vec(hi, 1, 5, 7);
     scene_free(&s);
 }

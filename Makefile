@@ -27,6 +27,9 @@ PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
 TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags criterion 2>/dev/null)
 TEST_LIBS   := $(shell $(PKG_CONFIG) --libs criterion 2>/dev/null)
+# glTF: common/gltf.cc, the one C++ file, over Debian's shared libtinygltf
+GLTF_CFLAGS := $(shell $(PKG_CONFIG) --cflags tinygltf 2>/dev/null)
+GLTF_LIBS   := $(or $(shell $(PKG_CONFIG) --libs tinygltf 2>/dev/null),-ltinygltf)
 
 OPT      ?= -O2
 WARN     := -Wall -Wextra $(if $(CI),-Werror) $(EXTRA_WARN)
@@ -35,7 +38,10 @@ CFLAGS   ?=
 # -ffp-contract=off: no fused multiply-adds, so the last bit of a hit point
 # (and the shadow-acne figure built on it) is the same on every platform
 CFLAGS   += -std=c11 $(OPT) -g $(WARN) -ffp-contract=off -MMD -MP $(PKG_CFLAGS)
-LDLIBS   += $(PKG_LIBS) -lpthread -lm
+CXXFLAGS ?=
+CXXFLAGS += -std=c++17 $(OPT) -g $(WARN) -ffp-contract=off -MMD -MP $(GLTF_CFLAGS)
+# programs link with $(CC): libcommon's C++ part needs the C++ runtime
+LDLIBS   += $(PKG_LIBS) $(GLTF_LIBS) -lstdc++ -lpthread -lm
 
 # ---------------------------------------------------------------- stages
 STAGES := $(shell awk -F';' '/^[0-9]/ {print $$1 "_" $$2}' stages/stages.txt)
@@ -51,7 +57,7 @@ lesson_obj = $(patsubst %.c,$(BUILD)/obj/%.o,$(call lesson_src,$(1)))
 deps_obj   = $(foreach d,$(call stage_deps,$(1)),$(call lesson_obj,$(d)))
 
 COMMON_SRC := $(wildcard common/*.c)
-COMMON_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(COMMON_SRC))
+COMMON_OBJ := $(patsubst %.c,$(BUILD)/obj/%.o,$(COMMON_SRC)) $(patsubst %.cc,$(BUILD)/obj/%.o,$(wildcard common/*.cc))
 LIBCOMMON  := $(BUILD)/lib/libcommon.a
 
 # BINDIR puts the stage programs elsewhere (the grader builds each submission's
@@ -105,6 +111,10 @@ $(BUILD)/obj/%_test.o: %_test.c
 $(BUILD)/obj/%.o: %.c
 	@mkdir -p $(@D)
 	$(CC) $(CPPFLAGS) $(CFLAGS) -c -o $@ $<
+
+$(BUILD)/obj/%.o: %.cc
+	@mkdir -p $(@D)
+	$(CXX) $(CPPFLAGS) $(CXXFLAGS) -c -o $@ $<
 
 $(BUILD)/bin/%: $(BUILD)/obj/tools/%.o $(LIBCOMMON)
 	@mkdir -p $(@D)

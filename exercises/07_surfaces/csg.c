@@ -1,0 +1,62 @@
+/* Stage 07 · Surfaces: constructive solid geometry
+ *
+ * Teaches:   along a ray a solid is a list of spans, and CSG is set algebra
+ *            on those lists: walk both lists' boundaries in order of t,
+ *            keep track of being inside A and inside B, and a boundary of
+ *            the result is wherever "inside A op B" changes
+ * Slides:    "Computing Intersections" (CSG by span lists: Roth, "Ray
+ *            Casting for Modeling Solids", 1982)
+ * Builds on: solid.h (span lists)
+ * New:       csg_is_inside(), csg_combine()
+ */
+#include "csg.h"
+
+#include <assert.h>
+#include <math.h>
+
+bool csg_is_inside(csg_op op, bool in_a, bool in_b)
+{
+    /* TODO 7.5: inside A ∪ B, A ∩ B, A − B */
+    return false;
+}
+
+/* Boundary i of a span list, i = 0 .. 2 count − 1, in order of t: the entry
+ * of span i/2 for even i, its exit for odd i. */
+static span_end boundary(const span_list *l, int i)
+{
+    return i % 2 == 0 ? l->s[i / 2].in : l->s[i / 2].out;
+}
+
+/* Appends the span [in, out]; false (and the overflow flag) when the list is
+ * full: the walk goes in order of t, so what is dropped is the farthest. */
+static bool push(span_list *l, span_end in, span_end out)
+{
+    if (l->count == SOLID_MAX_SPANS) {
+        l->overflow = true;
+        return false;
+    }
+    l->s[l->count].in = in;
+    l->s[l->count].out = out;
+    l->count++;
+    return true;
+}
+
+bool csg_combine(csg_op op, const span_list *a, const span_list *b, span_list *out)
+{
+    assert(out != a && out != b);
+    out->count = 0;
+    out->overflow = a->overflow || b->overflow;
+
+    /* The merge walk.  At t = −∞ the line is outside both solids (a span
+     * from −∞ begins with a boundary there); each boundary of A toggles
+     * in_a, each of B in_b, in order of t.  All boundaries at one t are
+     * taken together, so that surfaces touching there do not leave a span
+     * of zero length.  Where csg_is_inside changes, the result has a
+     * boundary: the surface of a solid the line crossed there, B's normal
+     * negated for a difference. */
+    int ia = 0, na = 2 * a->count, ib = 0, nb = 2 * b->count;
+    bool in_a = false, in_b = false;
+    span_end start = {0, {0, 0, 0}, -1}; /* the entry of the span being built */
+    /* TODO 7.6: the merge walk over both lists' boundaries */
+    return false;
+}

@@ -1,0 +1,118 @@
+/* Stage 07 · Surfaces: the nearest of every kind
+ *
+ * Teaches:   each surface is intersected as it is (analytically, or
+ *            numerically where it must be), never tessellated; the nearest
+ *            hit rule of stage 01 holds across all of them
+ * Slides:    "Computing Intersections"
+ * Builds on: 02_intersections (intersect_one, intersect_describe),
+ *            solid.c, implicit.c, bezier.c
+ * New:       surfaces_nearest(), surfaces_any(), surfaces_query()
+ */
+#include "surfaces.h"
+
+#include <stdio.h>
+
+#include "02_intersections/intersect.h"
+#include "07_surfaces/bezier.h"
+#include "07_surfaces/solid.h"
+
+/* One primitive's hit in (t_min, t_max) with its full record. */
+static bool hit_one(const surfaces *sf, int i, ray r, double t_min, double t_max, hit *h, stats *st)
+{
+    const scene *s = sf->s;
+    const primitive *p = &s->prims[i];
+    double t, a = 0, b = 0;
+    switch (p->kind) {
+    case PRIM_QUADRIC:
+    case PRIM_POLYHEDRON:
+    case PRIM_TORUS:
+    case PRIM_CSG:
+        return solid_nearest(s, i, r, t_min, t_max, h, st);
+    case PRIM_BLOB:
+        st->c[ST_ISECT_TESTS]++;
+        if (!blob_intersect(s, p, r, t_min, t_max, &sf->implicit, &t))
+            return false;
+        h->t = t;
+        h->p = ray_at(r, t);
+        h->n = h->ns = blob_normal(s, p, h->p);
+        h->prim = i;
+        return true;
+    case PRIM_BEZIER:
+        st->c[ST_ISECT_TESTS]++;
+        if (!bezier_intersect(s->verts + p->u.bezier.first, r, t_min, t_max, &t, &a, &b))
+            return false;
+        h->t = t;
+        h->p = ray_at(r, t);
+        h->n = h->ns = bezier_normal(s->verts + p->u.bezier.first, a, b);
+        h->prim = i;
+        return true;
+    default: /* the kinds of stage 02: spheres, cones, polygons, patches, mesh triangles */
+        st->c[ST_ISECT_TESTS]++;
+        if (!intersect_one(s, p, r, t_min, t_max, &t, &a, &b))
+            return false;
+        intersect_describe(s, i, r, t, a, b, h);
+        return true;
+    }
+}
+
+bool surfaces_nearest(const void *ctx, ray r, double t_min, double t_max, hit *h, stats *st)
+{
+    const surfaces *sf = ctx;
+    bool found = false;
+    /* Every hit narrows the interval, as in stage 01. */
+    for (int i = 0; i < sf->s->nprims; i++) {
+        if (sf->s->prims[i].in_csg)
+            continue; /* seen through its CSG node */
+        if (hit_one(sf, i, r, t_min, t_max, h, st)) {
+            t_max = h->t;
+            found = true;
+        }
+    }
+    return found;
+}
+
+bool surfaces_any(const void *ctx, ray r, double t_min, double t_max, stats *st)
+{
+    const surfaces *sf = ctx;
+    hit h;
+    for (int i = 0; i < sf->s->nprims; i++)
+        if (!sf->s->prims[i].in_csg && hit_one(sf, i, r, t_min, t_max, &h, st))
+            return true;
+    return false;
+}
+
+scene_query surfaces_query(const surfaces *sf)
+{
+    return (scene_query){.nearest = surfaces_nearest, .any = surfaces_any, .ctx = sf};
+}
+
+static const char *const METHODS[] = {"sphere", "march", NULL};
+
+int implicit_add_options(cli_option *table, int n, implicit_cli *c)
+{
+    *c = (implicit_cli){.method = IMPLICIT_SPHERE_TRACE, .step = -1};
+    table[n++] = (cli_option){"implicit-method", OPT_CHOICE, &c->method, "M",
+                              "root finding for blobs: sphere tracing with a Lipschitz bound, or fixed steps "
+                              "(default sphere)",
+                              METHODS, 0, 0};
+    table[n++] = (cli_option){"implicit-step", OPT_DOUBLE, &c->step, "S",
+                              "march: the step in scene units; sphere: the safety factor in (0, 1]", NULL, 0, 1e30};
+    return n;
+}
+
+int implicit_apply_options(implicit_opts *o, const implicit_cli *c, const char *program)
+{
+    *o = implicit_default_opts();
+    o->method = (implicit_method)c->method;
+    if (c->step >= 0) {
+        if (c->step == 0 || (o->method == IMPLICIT_SPHERE_TRACE && c->step > 1)) {
+            fprintf(stderr, "%s: --implicit-step %g: %s\ntry '%s --help'\n", program, c->step,
+                    o->method == IMPLICIT_SPHERE_TRACE ? "the safety factor must lie in (0, 1]"
+                                                       : "the step must be positive",
+                    program);
+            return 2;
+        }
+        o->step = c->step;
+    }
+    return 0;
+}

@@ -165,10 +165,11 @@ refs: all
 	@tests/make-refs $(BUILD)
 
 FUZZ_SECONDS ?= 60
-fuzz:
+fuzz: $(BUILD)/obj/common/gltf.o
 	@mkdir -p $(BUILD)/fuzz/corpus
 	clang -std=c11 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -Icommon -D_POSIX_C_SOURCE=200809L \
-	  $(PKG_CFLAGS) -o $(BUILD)/fuzz/nff_fuzz tools/fuzz_nff.c common/nff.c common/scene.c $(PKG_LIBS) -lm
+	  $(PKG_CFLAGS) -o $(BUILD)/fuzz/nff_fuzz tools/fuzz_nff.c common/nff.c common/scene.c common/scene_gltf.c \
+	  $(BUILD)/obj/common/gltf.o $(PKG_LIBS) $(GLTF_LIBS) -lstdc++ -lm
 	cp -n scenes/*.nff tests/nff/*.nff $(BUILD)/fuzz/corpus/ 2>/dev/null || true
 	$(BUILD)/fuzz/nff_fuzz -max_total_time=$(FUZZ_SECONDS) -max_len=4096 $(BUILD)/fuzz/corpus
 

@@ -12,6 +12,7 @@
  * any number of threads may read scenes at the same time.
  */
 #include "nff.h"
+#include "scene_gltf.h"
 
 #include <assert.h>
 #include <errno.h>
@@ -57,12 +58,12 @@ typedef struct {
 typedef enum {
     KW_NONE, KW_V, KW_FROM, KW_AT, KW_UP, KW_ANGLE, KW_HITHER, KW_RESOLUTION,
     KW_B, KW_L, KW_F, KW_C, KW_S, KW_P, KW_PP,
-    KW_QUADRIC, KW_BOX, KW_POLYHEDRON, KW_TORUS, KW_BLOB, KW_BEZIER, KW_CSG, KW_COUNT
+    KW_QUADRIC, KW_BOX, KW_POLYHEDRON, KW_TORUS, KW_BLOB, KW_BEZIER, KW_CSG, KW_GLTF, KW_COUNT
 } keyword;
 
 static const char *const kw_names[KW_COUNT] = {
     "", "v", "from", "at", "up", "angle", "hither", "resolution", "b", "l", "f", "c", "s", "p", "pp",
-    "quadric", "box", "polyhedron", "torus", "blob", "bezier", "csg",
+    "quadric", "box", "polyhedron", "torus", "blob", "bezier", "csg", "gltf",
 };
 
 /* What a keyword that takes a count and a list says in "too few numbers"
@@ -558,14 +559,17 @@ static bool parse_material(parser *P, token kw)
 
 /* Appends p with the current material, adding NFF's default (white, purely
  * diffuse) for primitives that come before any `f`. */
+static bool add_default_material(parser *P)
+{
+    material white = {.color = v3(1, 1, 1), .kd = 1, .ks = 0, .shine = 0, .t = 0, .ior = 1};
+    P->material = scene_add_material(P->s, white);
+    return P->material >= 0 || out_of_memory(P, P->line);
+}
+
 static bool add_prim(parser *P, primitive p)
 {
-    if (P->material < 0) {
-        material white = {.color = v3(1, 1, 1), .kd = 1, .ks = 0, .shine = 0, .t = 0, .ior = 1};
-        P->material = scene_add_material(P->s, white);
-        if (P->material < 0)
-            return out_of_memory(P, p.line);
-    }
+    if (P->material < 0 && !add_default_material(P))
+        return false;
     p.material = P->material;
     p.in_csg = P->csg_depth > 0;
     if (scene_add_prim(P->s, p) < 0)
@@ -955,6 +959,34 @@ static bool parse_csg(parser *P, token kw)
 
 /* ------------------------------------------------------------ the file */
 
+/* `gltf FILE`: the triangles of a glTF file (common/scene_gltf.h) with the
+ * current material.  FILE is relative to the scene file's folder and may not
+ * leave it (no absolute path, no `..`), so a scene handed to a grader cannot
+ * read what lies elsewhere. */
+static bool parse_gltf(parser *P, token kw)
+{
+    token t;
+    char shown[48], file[512], path[1024], msg[768];
+    if (!next(P, &t))
+        return fail(P, kw.line, "truncated file: 'gltf' needs a file name");
+    if (t.n >= sizeof file)
+        return fail(P, t.line, "gltf file name is too long");
+    memcpy(file, t.s, t.n);
+    file[t.n] = '\0';
+    bool up = strcmp(file, "..") == 0 || strncmp(file, "../", 3) == 0 || strstr(file, "/../") ||
+              (t.n >= 3 && strcmp(file + t.n - 3, "/..") == 0);
+    if (file[0] == '/' || up || strchr(file, '\\'))
+        return fail(P, t.line, "gltf file '%s' lies outside the scene's folder", show(t, shown));
+    const char *slash = strrchr(P->name, '/');
+    int dir = slash ? (int)(slash - P->name) + 1 : 0;
+    snprintf(path, sizeof path, "%.*s%s", dir, P->name, file);
+    if (P->material < 0 && !add_default_material(P))
+        return false;
+    if (scene_add_gltf(P->s, path, P->material, kw.line, msg, sizeof msg) != 0)
+        return fail(P, kw.line, "%s", msg);
+    return true;
+}
+
 /* A token in a keyword's place that is not one. */
 static bool not_keyword(parser *P, token t)
 {
@@ -986,6 +1018,7 @@ static bool parse_entity(parser *P, token t)
     case KW_BLOB: return parse_blob(P, t);
     case KW_BEZIER: return parse_bezier(P, t);
     case KW_CSG: return parse_csg(P, t);
+    case KW_GLTF: return parse_gltf(P, t);
     default:
         return fail(P, t.line, "'%s' outside a 'v' block", kw_names[k]);
     }

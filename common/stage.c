@@ -9,11 +9,24 @@
 #include <string.h>
 
 #include "nff.h"
+#include "scene_gltf.h"
+
+/* A glTF file (.gltf or .glb) is a whole scene too, from stage 07 on. */
+static bool is_gltf(const char *path)
+{
+    size_t n = strlen(path);
+    return (n >= 5 && strcmp(path + n - 5, ".gltf") == 0) || (n >= 4 && strcmp(path + n - 4, ".glb") == 0);
+}
 
 int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s)
 {
     char err[1024];
-    if (nff_load(opt->scene, s, err, sizeof err) != 0) {
+    if (is_gltf(opt->scene) && !(allowed_kinds & PRIM_BIT(PRIM_MESH))) {
+        fprintf(stderr, "%s: glTF scenes are introduced in stage %s\n", opt->scene, prim_kind_stage(PRIM_MESH));
+        return 1;
+    }
+    if (is_gltf(opt->scene) ? scene_load_gltf(opt->scene, s, err, sizeof err) != 0
+                            : nff_load(opt->scene, s, err, sizeof err) != 0) {
         fprintf(stderr, "%s\n", err);
         return 1;
     }

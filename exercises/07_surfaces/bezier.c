@@ -255,25 +255,17 @@ static void search(patch_search *ps, const vec3 Q[16], double u0, double du, dou
         return;
 
     /* A leaf crossed at most once: Newton from its centre.  If that fails, or
-     * converges to a root of another leaf, this one may still hold a root:
-     * look closer.  At the depth limit seed from the corners as well, the
-     * last resort where a ray grazes the patch (two roots in one leaf). */
+     * converges to a root outside this leaf, the leaf may still hold one:
+     * look closer, down to the depth limit. */
     bool at_limit = depth == BEZIER_MAX_DEPTH;
     if (at_limit || crossed_once(Q)) {
         double u = u0 + du / 2, v = v0 + dv / 2, z;
         bool converged = newton(ps->Q, ps->tol, &u, &v, &z);
         if (converged)
             offer(ps, u, v, z);
-        if (converged && fabs(u - (u0 + du / 2)) <= 0.51 * du && fabs(v - (v0 + dv / 2)) <= 0.51 * dv)
+        bool in_leaf = fabs(u - (u0 + du / 2)) <= 0.51 * du && fabs(v - (v0 + dv / 2)) <= 0.51 * dv;
+        if (at_limit || (converged && in_leaf))
             return;
-        if (at_limit) {
-            for (int corner = 0; corner < 4; corner++) {
-                u = u0 + (corner & 1) * du, v = v0 + (corner >> 1) * dv;
-                if (newton(ps->Q, ps->tol, &u, &v, &z))
-                    offer(ps, u, v, z);
-            }
-            return;
-        }
     }
 
     /* Split alternately in u and v; the half nearer along the ray first, so

@@ -41,7 +41,7 @@ static vec3 newell_normal(const vec3 *verts, int count)
 
 void polygon_prepare(const scene *s, primitive *p)
 {
-    assert(p->kind == PRIM_POLYGON || p->kind == PRIM_PATCH);
+    assert(p->kind == PRIM_POLYGON || p->kind == PRIM_PATCH || p->kind == PRIM_MESH);
     const vec3 *verts = s->verts + p->u.poly.first;
     int count = p->u.poly.count;
     assert(count >= 3);

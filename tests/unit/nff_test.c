@@ -1485,3 +1485,40 @@ Test(scene, bounds_of_bezier_csg_and_mesh)
     assert_vec(hi, 1, 5, 7);
     scene_free(&s);
 }
+
+/* `gltf FILE` includes a glTF file's triangles with the current material;
+ * FILE is read relative to the scene's folder and may not leave it. */
+Test(nff, gltf_includes_triangles_with_the_current_material)
+{
+    scene s;
+    char err[512];
+    cr_assert_eq(nff_load("tests/gltf/include.nff", &s, err, sizeof err), 0, "%s", err);
+    int meshes = 0;
+    for (int i = 0; i < s.nprims; i++)
+        if (s.prims[i].kind == PRIM_MESH) {
+            meshes++;
+            cr_assert_eq(s.prims[i].u.poly.count, 3);
+            cr_assert_eq(s.prims[i].line, 13);
+            cr_assert_float_eq(s.materials[s.prims[i].material].color.x, 0.9, 1e-12);
+        }
+    cr_assert_eq(meshes, 12, "the cube's 12 triangles");
+    cr_assert_eq(s.prims[s.nprims - 1].kind, PRIM_SPHERE);
+    scene_free(&s);
+}
+
+Test(nff, gltf_outside_the_folder_is_refused)
+{
+    refuse(VIEW "gltf ../model.gltf\n", "t.nff:8: gltf file '../model.gltf' lies outside the scene's folder");
+    refuse(VIEW "gltf /etc/model.gltf\n", "t.nff:8: gltf file '/etc/model.gltf' lies outside the scene's folder");
+    refuse(VIEW "gltf a/../../b.gltf\n", "t.nff:8: gltf file 'a/../../b.gltf' lies outside the scene's folder");
+    refuse(VIEW "gltf\n", "t.nff:8: truncated file: 'gltf' needs a file name");
+}
+
+Test(nff, gltf_errors_carry_the_line)
+{
+    scene s;
+    char err[512];
+    const char *text = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nresolution 8 8\ngltf no_such.gltf\n";
+    cr_assert_neq(nff_parse(text, strlen(text), "tests/gltf/x.nff", &s, err, sizeof err), 0);
+    cr_assert(strstr(err, "tests/gltf/x.nff:7: tests/gltf/no_such.gltf: cannot open") == err, "%s", err);
+}

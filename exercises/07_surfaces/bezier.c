@@ -15,8 +15,9 @@
 #include <math.h>
 
 /* Subdivision stops at sub-patches 2^-10 of the patch on a side (20 halvings,
- * alternately in u and v): there a cubic is flat to about 1e-7 of its size,
- * and Newton's seed is as good as it gets. */
+ * alternately in u and v).  Only a ray that grazes the patch (or passes
+ * within rounding of its border) gets there: elsewhere the sub-patches
+ * become flat and steep to the ray (crossed_once) a few levels down. */
 #define BEZIER_MAX_DEPTH 20
 /* A sub-patch is flat enough for Newton when its control points lie within
  * this fraction of its size of the bilinear patch of its corners, and the
@@ -152,9 +153,13 @@ static void split_patch(const vec3 Q[16], bool in_u, vec3 lo[16], vec3 hi[16])
  * quadrilateral (its control points within BEZIER_FLATNESS of its size of
  * the bilinear patch of its corners, whose bicubic control points are the
  * bilinear interpolant at (i/3, j/3), and the corners as close to a plane),
- * and the ray is steep to that plane.  A cubic within ε of a plane over a
- * length s tilts by at most 2·3²·ε/s (Markov's inequality for polynomials)
- * = 18ε: a ray less steep than that could cross the bent sheet twice. */
+ * and the ray is steep to that plane.  Why steep: a sheet within ε s of a
+ * plane over a length s still tilts against it, by up to 2n²ε for a
+ * polynomial of degree n (Markov's inequality; 18ε = 0.18 for a cubic at
+ * ε = 1%), and a ray shallower than the tilt can cross the sheet twice.
+ * The bound is a guide (along a diagonal the degree is 6), and
+ * BEZIER_STEEPNESS sits above it; bezier_test.c's nearly tangent rays are
+ * the check. */
 static bool crossed_once(const vec3 Q[16])
 {
     vec3 c00 = Q[0], c01 = Q[3], c10 = Q[12], c11 = Q[15];

@@ -24,12 +24,17 @@
  *   3. Newton on the two equations (as in Martin, Cohen, Fish and
  *      Shirley, "Practical ray tracing of trimmed NURBS surfaces", JGT 5(1),
  *      2000, whose seeds also come from flattened sub-patches), seeded at
- *      the centre of each sub-patch that is flat (nearly a planar
- *      quadrilateral: within 1% of its size of the bilinear patch of its
- *      corners, and the corners within 1% of a plane) or that is 1/1024 of
- *      the patch on a side: there the root is simple and near the seed, and
- *      Newton converges to full precision in a few steps.  A root is accepted if Newton converged,
- *      (u, v) lies in [0, 1]² and t in (t_min, t_max); the nearest is kept.
+ *      the centre of each sub-patch the ray crosses at most once: one that
+ *      is nearly a planar quadrilateral (within 1% of its size of the
+ *      bilinear patch of its corners, the corners within 1% of a plane)
+ *      and that the ray crosses steeply (at more than 14° to that plane;
+ *      a shallower ray could cross the slightly bent sheet twice, and
+ *      Newton would find only one of the two).  There the root is simple
+ *      and near the seed, and Newton converges to full precision in a few
+ *      steps.  When it fails, or lands outside the sub-patch, the search
+ *      goes on subdividing, down to 1/1024 of the patch on a side (where a
+ *      grazing ray ends up).  A root counts if Newton converged, (u, v)
+ *      lies in [0, 1]² and t in (t_min, t_max); the nearest is kept.
  *   Everything is computed per call; nothing is cached.  A ray that only
  *   grazes the patch (tangent to it, where the equations have a double root)
  *   may miss, and one that lies in a flat patch's plane does.

@@ -220,7 +220,8 @@ bool blob_intersect(const scene *s, const primitive *p, ray r, double t_min, dou
     implicit_opts defaults = implicit_default_opts();
     if (!o)
         o = &defaults;
-    assert(o->step > 0 && o->eps > 0);
+    assert(o->step > 0 && o->eps > 0 && (o->method == IMPLICIT_MARCH || o->step <= 1));
+    assert(p->u.blob.threshold > 0); /* the reader's rule, and why only the balls' spheres matter */
     const blob_ball *balls = s->balls + p->u.blob.first;
     int count = p->u.blob.count;
     walker w = {r, p->u.blob.threshold, v3_length(r.d), o, 0};

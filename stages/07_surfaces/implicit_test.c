@@ -342,9 +342,12 @@ Test(implicit, normal_is_minus_the_gradient)
         cr_assert(blob_intersect(&s, &p, r, 0, INFINITY, NULL, &t), "seed %llu ray %d", (unsigned long long)seed, k);
         vec3 q = ray_at(r, t);
         cr_assert_float_eq(blob_field(&s, &p, q), CLUSTER_T, 1e-9);
-        vec3 grad = v3((blob_field(&s, &p, v3_add(q, v3(h, 0, 0))) - blob_field(&s, &p, v3_sub(q, v3(h, 0, 0)))) / (2 * h),
-                       (blob_field(&s, &p, v3_add(q, v3(0, h, 0))) - blob_field(&s, &p, v3_sub(q, v3(0, h, 0)))) / (2 * h),
-                       (blob_field(&s, &p, v3_add(q, v3(0, 0, h))) - blob_field(&s, &p, v3_sub(q, v3(0, 0, h)))) / (2 * h));
+        vec3 grad = v3(0, 0, 0);
+        for (int axis = 0; axis < 3; axis++) {
+            vec3 e = v3(axis == 0 ? h : 0, axis == 1 ? h : 0, axis == 2 ? h : 0);
+            double slope = (blob_field(&s, &p, v3_add(q, e)) - blob_field(&s, &p, v3_sub(q, e))) / (2 * h);
+            grad = v3_add(grad, v3_scale(e, slope / h));
+        }
         vec3 n = blob_normal(&s, &p, q), expected = v3_normalize(v3_neg(grad));
         cr_assert(v3_length(v3_sub(n, expected)) < 1e-6, "seed %llu ray %d: n (%g, %g, %g), −∇f/|∇f| (%g, %g, %g)",
                   (unsigned long long)seed, k, n.x, n.y, n.z, expected.x, expected.y, expected.z);

@@ -96,7 +96,9 @@ int implicit_add_options(cli_option *table, int n, implicit_cli *c)
                               "(default sphere)",
                               METHODS, 0, 0};
     table[n++] = (cli_option){"implicit-step", OPT_DOUBLE, &c->step, "S",
-                              "march: the step in scene units; sphere: the safety factor in (0, 1]", NULL, 0, 1e30};
+                              "march: the step in scene units (default 0.1); sphere: the safety factor in (0, 1] "
+                              "(default 1)",
+                              NULL, 0, 1e30};
     return n;
 }
 
@@ -113,6 +115,8 @@ int implicit_apply_options(implicit_opts *o, const implicit_cli *c, const char *
             return 2;
         }
         o->step = c->step;
+    } else if (o->method == IMPLICIT_MARCH) {
+        o->step = 0.1; /* scene units: the default's `step` is sphere tracing's safety factor */
     }
     return 0;
 }

@@ -16,12 +16,17 @@
 #include "07_surfaces/bezier.h"
 #include "07_surfaces/solid.h"
 
-/* One primitive's hit in (t_min, t_max) with its full record. */
-static bool hit_one(const surfaces *sf, int i, ray r, double t_min, double t_max, hit *h, stats *st)
+/* One primitive's hit in (t_min, t_max).  Stage 02's kinds only report t
+ * and a triangle's β, γ (*pending set): their surface details are worked out
+ * once, for the nearest hit, as stage 02 does; the other kinds fill the hit
+ * record, their details being a by-product of the test. */
+static bool hit_one(const surfaces *sf, int i, ray r, double t_min, double t_max, hit *h, double bg[2],
+                    bool *pending, stats *st)
 {
     const scene *s = sf->s;
     const primitive *p = &s->prims[i];
     double t, a = 0, b = 0;
+    *pending = false;
     switch (p->kind) {
     case PRIM_QUADRIC:
     case PRIM_POLYHEDRON:
@@ -50,7 +55,11 @@ static bool hit_one(const surfaces *sf, int i, ray r, double t_min, double t_max
         st->c[ST_ISECT_TESTS]++;
         if (!intersect_one(s, p, r, t_min, t_max, &t, &a, &b))
             return false;
-        intersect_describe(s, i, r, t, a, b, h);
+        h->t = t;
+        h->prim = i;
+        bg[0] = a;
+        bg[1] = b;
+        *pending = true;
         return true;
     }
 }
@@ -58,16 +67,26 @@ static bool hit_one(const surfaces *sf, int i, ray r, double t_min, double t_max
 bool surfaces_nearest(const void *ctx, ray r, double t_min, double t_max, hit *h, stats *st)
 {
     const surfaces *sf = ctx;
-    bool found = false;
+    bool found = false, pending = false;
+    double bg[2] = {0, 0};
     /* Every hit narrows the interval, as in stage 01. */
     for (int i = 0; i < sf->s->nprims; i++) {
         if (sf->s->prims[i].in_csg)
             continue; /* seen through its CSG node */
-        if (hit_one(sf, i, r, t_min, t_max, h, st)) {
-            t_max = h->t;
+        hit candidate;
+        double cbg[2];
+        bool cpending;
+        if (hit_one(sf, i, r, t_min, t_max, &candidate, cbg, &cpending, st)) {
+            *h = candidate;
+            t_max = candidate.t;
+            pending = cpending;
+            bg[0] = cbg[0];
+            bg[1] = cbg[1];
             found = true;
         }
     }
+    if (found && pending)
+        intersect_describe(sf->s, h->prim, r, h->t, bg[0], bg[1], h);
     return found;
 }
 
@@ -75,8 +94,10 @@ bool surfaces_any(const void *ctx, ray r, double t_min, double t_max, stats *st)
 {
     const surfaces *sf = ctx;
     hit h;
+    double bg[2];
+    bool pending;
     for (int i = 0; i < sf->s->nprims; i++)
-        if (!sf->s->prims[i].in_csg && hit_one(sf, i, r, t_min, t_max, &h, st))
+        if (!sf->s->prims[i].in_csg && hit_one(sf, i, r, t_min, t_max, &h, bg, &pending, st))
             return true;
     return false;
 }

@@ -3,7 +3,7 @@
  * Teaches:   one ray from the eye through each pixel of a window in front of it
  * Slides:    "Ray Casting", "Camera model"
  * Builds on: nothing (common/vec3.h, common/scene.h)
- * New:       camera_from_view(), camera_ray()
+ * New:       camera_from_view(), camera_ray(), camera_eye_ray()
  */
 #include "camera.h"
 
@@ -50,4 +50,11 @@ ray camera_ray(const camera *c, double px, double py)
      * with px = i + ½ at the centre of pixel column i. */
     /* TODO 1.2: the ray through a point of the pixel plane */
     return (ray){c->o, c->f};
+}
+
+ray camera_eye_ray(const camera *c, double px, double py, stats *st)
+{
+    st->c[ST_EYE_RAYS]++;
+    st->rays_by_depth[1]++;
+    return camera_ray(c, px, py);
 }

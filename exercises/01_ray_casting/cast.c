@@ -37,9 +37,7 @@ vec3 cast_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r; /* one ray per pixel: nothing random */
     const cast_scene *cs = ctx;
-    ray eye = camera_ray(&cs->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    st->rays_by_depth[1]++;
+    ray eye = camera_eye_ray(&cs->cam, px, py, st);
     double t;
     int prim;
     if (!cast_nearest_sphere(cs->s, eye, cs->cam.hither, INFINITY, &t, &prim, st))

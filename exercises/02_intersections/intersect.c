@@ -159,13 +159,14 @@ bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st)
     return false;
 }
 
-bool intersect_query_nearest(const scene_query *q, const scene *s, ray r, double t_min, double t_max, hit *h,
-                             stats *st)
+bool ray_nearest(const trace_ctx *c, ray r, double t_min, double t_max, hit *h, stats *st)
 {
-    return q && q->nearest ? q->nearest(q->ctx, r, t_min, t_max, h, st) : intersect_nearest(s, r, t_min, t_max, h, st);
+    const scene_query *q = &c->query;
+    return q->nearest ? q->nearest(q->ctx, r, t_min, t_max, h, st) : intersect_nearest(c->s, r, t_min, t_max, h, st);
 }
 
-bool intersect_query_any(const scene_query *q, const scene *s, ray r, double t_min, double t_max, stats *st)
+bool ray_any(const trace_ctx *c, ray r, double t_min, double t_max, stats *st)
 {
-    return q && q->any ? q->any(q->ctx, r, t_min, t_max, st) : intersect_any(s, r, t_min, t_max, st);
+    const scene_query *q = &c->query;
+    return q->any ? q->any(q->ctx, r, t_min, t_max, st) : intersect_any(c->s, r, t_min, t_max, st);
 }

@@ -1,9 +1,10 @@
 /* Stage 04 · Shadow rays
  *
  * Teaches:   a point is lit only if nothing lies between it and the light
- * Slides:    "The Shadow Ray", "Shadow Rays"
+ * Slides:    "The Shadow Ray", "Shadow Rays", "Summary" (shadows of transparent objects)
  * Builds on: 03_phong (phong_facing, phong_ambient, phong_light),
- *            02_intersections (intersect_query_nearest, intersect_query_any)
+ *            02_intersections (ray_nearest, ray_any),
+ *            01_ray_casting (camera_eye_ray)
  * New:       shadow_origin(), shadow_transmittance(), shadow_shade(), shadow_sample()
  */
 #include "shadow.h"
@@ -28,8 +29,9 @@ vec3 shadow_origin(vec3 p, vec3 n, double bias)
     return v3_add(p, v3_scale(n, bias));
 }
 
-static double transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
+vec3 shadow_transmittance(const trace_ctx *c, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
 {
+    const scene *s = c->s;
     vec3 from = shadow_origin(p, n, o->bias);
     vec3 to_light = v3_sub(light_pos, from);
     double dist = v3_length(to_light);
@@ -38,20 +40,13 @@ static double transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, cons
 
     /* TODO 4.2: the shadow ray is blocked only by a hit before the light */
 
-    /* TODO 4.3: through transmitting occluders, keep T of the light at each surface */
-    return 0.5;
+    /* TODO 4.3: through transmitting occluders, keep what each surface lets through */
+    return v3(0.5, 0.5, 0.5);
 }
 
-double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
+vec3 shadow_shade(const trace_ctx *c, const hit *h, ray r, const shadow_opts *o, stats *st)
 {
-    double passed = transmittance(s, p, n, light_pos, o, st);
-    if (o->observe)
-        o->observe(o->observe_ctx, shadow_origin(p, n, o->bias), light_pos, passed);
-    return passed;
-}
-
-vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, stats *st)
-{
+    const scene *s = c->s;
     const material *m = &s->materials[s->prims[h->prim].material];
     vec3 n, ns;
     phong_facing(h, r, &n, &ns);
@@ -68,7 +63,9 @@ vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, sta
         if (v3_dot(n, l) <= 0)
             continue;
         /* TODO 4.1: light times what the shadow ray lets through */
-        color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));
+        vec3 visible = v3(1, 1, 1); color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));
+        if (c->observer && c->observer->shadow)
+            c->observer->shadow(c->observer, i, shadow_origin(h->p, n, o->bias), visible);
     }
     return color;
 }
@@ -77,17 +74,15 @@ vec3 shadow_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r;
     const shadow_scene *ss = ctx;
-    ray eye = camera_ray(&ss->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    st->rays_by_depth[1]++;
+    ray eye = camera_eye_ray(&ss->cam, px, py, st);
     hit h;
-    if (!intersect_query_nearest(&ss->shadow.query, ss->s, eye, ss->cam.hither, INFINITY, &h, st))
-        return ss->s->background;
+    if (!ray_nearest(&ss->ctx, eye, ss->cam.hither, INFINITY, &h, st))
+        return ss->ctx.s->background;
     st->c[ST_EYE_HITS]++;
-    return shadow_shade(ss->s, &h, eye, &ss->shadow, st);
+    return shadow_shade(&ss->ctx, &h, eye, &ss->shadow, st);
 }
 
-static const char *const MODES[] = {"opaque", "filter", NULL};
+static const char *const MODES[] = {"opaque", "filter", "color", NULL};
 
 int shadow_add_options(cli_option *table, int n, double *bias, int *mode)
 {
@@ -96,7 +91,9 @@ int shadow_add_options(cli_option *table, int n, double *bias, int *mode)
                               "0 shows shadow acne)",
                               NULL, 0, 1e30};
     table[n++] = (cli_option){"transparent-shadows", OPT_CHOICE, mode, "MODE",
-                              "what a transmitting object does to a shadow ray (default opaque)", MODES, 0, 0};
+                              "what a transmitting object does to a shadow ray: opaque (blocks it, the default), "
+                              "filter (passes T at each surface), color (passes T times its colour)",
+                              MODES, 0, 0};
     return n;
 }
 

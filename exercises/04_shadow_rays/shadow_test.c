@@ -24,6 +24,8 @@ static stats st;
 static int opaque, glass, matte;
 static const shadow_opts OPAQUE = {.bias = 1e-6, .transparent = SHADOW_OPAQUE};
 static const shadow_opts FILTER = {.bias = 1e-6, .transparent = SHADOW_FILTER};
+static const shadow_opts COLOR = {.bias = 1e-6, .transparent = SHADOW_COLOR};
+static trace_ctx ctx; /* the scene s, searched by stage 02's linear search */
 
 static int add_material(double kd, double t)
 {
@@ -34,10 +36,20 @@ static int add_material(double kd, double t)
 static void setup(void)
 {
     scene_init(&s);
+    ctx = (trace_ctx){.s = &s};
     memset(&st, 0, sizeof st);
     opaque = add_material(1, 0);
     glass = add_material(0, 0.5);
     matte = add_material(0.5, 0);
+}
+
+/* What reaches p from light_pos, as one number: opaque and filter shadows
+ * treat every channel alike (colour mode has tests of its own). */
+static double passes(vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o)
+{
+    vec3 t = shadow_transmittance(&ctx, p, n, light_pos, o, &st);
+    cr_assert(t.x == t.y && t.y == t.z, "a grey shadow passed (%g, %g, %g)", t.x, t.y, t.z);
+    return t.x;
 }
 
 static void teardown(void)
@@ -75,7 +87,7 @@ Test(shadow, unblocked_light_passes_everything)
 {
     add_sphere(v3(3, 0, 5), 1, opaque); /* beside the ray, 3 from its line */
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 1.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 1.0);
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 0);
 }
@@ -84,7 +96,7 @@ Test(shadow, light_behind_occluder_is_blocked)
 {
     add_sphere(v3(0, 0, 5), 1, opaque);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 0.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 0.0);
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 1);
 }
@@ -95,12 +107,12 @@ Test(shadow, occluder_beyond_the_light_does_not_block)
      * ray's interval ends at the light, so the hit at t ≈ 10.01 is outside. */
     add_sphere(v3(0, 0, 11.01), 1, opaque);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 1.0);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 1.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 1.0);
+    assert_near(passes(P, N, LIGHT, &FILTER), 1.0);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 0);
     /* Moved 0.02 toward the point, its near side (9.99) is before the light. */
     s.prims[0].u.sphere.center.z = 10.99;
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 0.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 0.0);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 1);
 }
 
@@ -110,8 +122,8 @@ Test(shadow, occluder_behind_the_point_does_not_block)
     add_sphere(v3(0, 0, -5), 1, opaque);
     add_square(-2, 5, opaque);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 1.0);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 1.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 1.0);
+    assert_near(passes(P, N, LIGHT, &FILTER), 1.0);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 0);
 }
 
@@ -140,14 +152,14 @@ Test(shadow, shade_is_ambient_plus_the_lights_that_get_through)
     intersect_prepare(&s);
     hit h = origin_hit(sq);
     ray eye = make_ray(v3(0, 0, 5), v3(0, 0, -1));
-    assert_vec3_eq(shadow_shade(&s, &h, eye, &OPAQUE, &st), v3(0.44, 0.33, 0.22));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &OPAQUE, &st), v3(0.44, 0.33, 0.22));
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 0);
 
     /* An occluder between them (not between the eye and the point: the
      * eye's ray is given, not traced): ambient alone. */
     add_sphere(v3(0, 0, 7), 1, opaque);
-    assert_vec3_eq(shadow_shade(&s, &h, eye, &OPAQUE, &st), v3(0.04, 0.03, 0.02));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &OPAQUE, &st), v3(0.04, 0.03, 0.02));
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 2);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 1);
 }
@@ -162,12 +174,12 @@ Test(shadow, surface_facing_away_from_the_light_casts_no_shadow_ray)
     intersect_prepare(&s);
     hit h = origin_hit(sq);
     ray eye = make_ray(v3(0, 0, 5), v3(0, 0, -1));
-    assert_vec3_eq(shadow_shade(&s, &h, eye, &OPAQUE, &st), v3(0.04, 0.03, 0.02));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &OPAQUE, &st), v3(0.04, 0.03, 0.02));
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 0);
 
     /* Seen from below, the same light is in front: one ray, and it is lit. */
     ray from_below = make_ray(v3(0, 0, -5), v3(0, 0, 1));
-    assert_vec3_eq(shadow_shade(&s, &h, from_below, &OPAQUE, &st), v3(0.44, 0.33, 0.22));
+    assert_vec3_eq(shadow_shade(&ctx, &h, from_below, &OPAQUE, &st), v3(0.44, 0.33, 0.22));
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
 }
 
@@ -186,7 +198,7 @@ Test(shadow, counters_count_rays_and_blocked_rays_exactly)
     hit h = origin_hit(sq);
     ray eye = make_ray(v3(0, 0, 5), v3(0, 0, -1));
     for (int i = 0; i < 3; i++)
-        shadow_shade(&s, &h, eye, &OPAQUE, &st);
+        shadow_shade(&ctx, &h, eye, &OPAQUE, &st);
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 9);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 6);
 }
@@ -208,8 +220,8 @@ Test(shadow, the_ray_leaves_from_the_biased_origin)
     add_square(1e-3, 5, opaque);
     intersect_prepare(&s);
     shadow_opts small = {.bias = 1e-4}, large = {.bias = 1e-2};
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &small, &st), 0.0);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &large, &st), 1.0);
+    assert_near(passes(P, N, LIGHT, &small), 0.0);
+    assert_near(passes(P, N, LIGHT, &large), 1.0);
 }
 
 /* Shadow rays from points on a sphere that intersection found (so rounded),
@@ -232,7 +244,7 @@ static int self_hits(bool biased)
             hit h;
             cr_assert(intersect_nearest(&s, r, 0, INFINITY, &h, &st));
             cr_assert_gt(v3_dot(h.n, v3_sub(light_pos, h.p)), 0);
-            if (shadow_transmittance(&s, h.p, h.n, light_pos, &o, &st) < 1)
+            if (passes(h.p, h.n, light_pos, &o) < 1)
                 blocked++;
         }
     return blocked;
@@ -287,18 +299,18 @@ Test(shadow, filter_glass_sphere_passes_t_squared)
      * counted as one blocked (something was in the way). */
     add_sphere(v3(0, 0, 5), 1, glass);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 0.25);
+    assert_near(passes(P, N, LIGHT, &FILTER), 0.25);
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 1);
     /* The same sphere in opaque mode blocks everything. */
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &OPAQUE, &st), 0.0);
+    assert_near(passes(P, N, LIGHT, &OPAQUE), 0.0);
 }
 
 Test(shadow, filter_opaque_sphere_passes_nothing)
 {
     add_sphere(v3(0, 0, 5), 1, opaque);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 0.0);
+    assert_near(passes(P, N, LIGHT, &FILTER), 0.0);
 }
 
 Test(shadow, filter_panes_multiply)
@@ -309,11 +321,11 @@ Test(shadow, filter_panes_multiply)
     add_square(2, 5, glass);
     add_square(3, 5, pane);
     intersect_prepare(&s);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 0.2);
+    assert_near(passes(P, N, LIGHT, &FILTER), 0.2);
     add_sphere(v3(0, 0, 6), 1, glass);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 0.05);
+    assert_near(passes(P, N, LIGHT, &FILTER), 0.05);
     add_sphere(v3(0, 0, 8.5), 1, opaque);
-    assert_near(shadow_transmittance(&s, P, N, LIGHT, &FILTER, &st), 0.0);
+    assert_near(passes(P, N, LIGHT, &FILTER), 0.0);
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 3);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 3);
 }
@@ -328,5 +340,83 @@ Test(shadow, filter_shade_scales_the_light)
     intersect_prepare(&s);
     hit h = origin_hit(sq);
     ray eye = make_ray(v3(0, 0, 5), v3(0, 0, -1));
-    assert_vec3_eq(shadow_shade(&s, &h, eye, &FILTER, &st), v3(0.14, 0.105, 0.07));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &FILTER, &st), v3(0.14, 0.105, 0.07));
+}
+
+Test(shadow, color_glass_passes_t_times_its_colour_at_each_surface)
+{
+    /* The glass (colour (0.8, 0.6, 0.4), T = 0.5) passes (0.4, 0.3, 0.2) at
+     * each of its two surfaces: (0.16, 0.09, 0.04).  One shadow ray, one hit. */
+    add_sphere(v3(0, 0, 5), 1, glass);
+    intersect_prepare(&s);
+    assert_vec3_eq(shadow_transmittance(&ctx, P, N, LIGHT, &COLOR, &st), v3(0.16, 0.09, 0.04));
+    cr_assert_eq(st.c[ST_SHADOW_RAYS], 1);
+    cr_assert_eq(st.c[ST_SHADOW_HITS], 1);
+}
+
+Test(shadow, color_white_glass_is_filter_and_opaque_stops_everything)
+{
+    int white = scene_add_material(&s, (material){.color = {1, 1, 1}, .t = 0.5, .ior = 1.5});
+    add_square(2, 5, white);
+    intersect_prepare(&s);
+    assert_vec3_eq(shadow_transmittance(&ctx, P, N, LIGHT, &COLOR, &st), v3(0.5, 0.5, 0.5));
+    add_sphere(v3(0, 0, 6), 1, opaque);
+    assert_vec3_eq(shadow_transmittance(&ctx, P, N, LIGHT, &COLOR, &st), v3(0, 0, 0));
+}
+
+Test(shadow, color_red_glass_casts_a_red_shadow)
+{
+    /* The lit square under a red glass sphere (colour (1, 0, 0), T = 0.5):
+     * red gets 0.25 of its diffuse term, green and blue only the ambient:
+     * (0.04 + 0.25 × 0.4, 0.03, 0.02).  In filter mode all three get 0.25. */
+    int red = scene_add_material(&s, (material){.color = {1, 0, 0}, .t = 0.5, .ior = 1.5});
+    int sq = add_square(0, 5, matte);
+    add_sphere(v3(0, 0, 5), 1, red);
+    add_light(LIGHT, v3(1, 1, 1));
+    intersect_prepare(&s);
+    hit h = origin_hit(sq);
+    ray eye = make_ray(v3(0, 0, 5), v3(0, 0, -1));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &COLOR, &st), v3(0.14, 0.03, 0.02));
+    assert_vec3_eq(shadow_shade(&ctx, &h, eye, &FILTER, &st), v3(0.14, 0.105, 0.07));
+}
+
+/* ------------------------------------------------------------ observers */
+
+typedef struct {
+    ray_observer base;
+    int n, light[4];
+    vec3 from[4], passed[4];
+} shadow_log;
+
+static void log_shadow(ray_observer *o, int light, vec3 from, vec3 passed)
+{
+    shadow_log *log = (shadow_log *)o;
+    cr_assert_lt(log->n, 4);
+    log->light[log->n] = light;
+    log->from[log->n] = from;
+    log->passed[log->n++] = passed;
+}
+
+Test(shadow, the_observer_hears_every_shadow_ray_with_its_light)
+{
+    /* Three lights: 0 above behind a glass sphere, 1 below the surface (no
+     * shadow ray), 2 above and free.  The observer hears lights 0 and 2,
+     * from the biased origin, with what got through. */
+    int sq = add_square(0, 5, matte);
+    add_sphere(v3(0, 0, 5), 1, glass);
+    add_light(LIGHT, v3(1, 1, 1));
+    add_light(v3(0, 0, -10), v3(1, 1, 1));
+    add_light(v3(20, 0, 10), v3(1, 1, 1));
+    intersect_prepare(&s);
+    shadow_log log = {.base = {.shadow = log_shadow}};
+    ctx.observer = &log.base;
+    hit h = origin_hit(sq);
+    shadow_shade(&ctx, &h, make_ray(v3(0, 0, 5), v3(0, 0, -1)), &FILTER, &st);
+    cr_assert_eq(log.n, 2);
+    cr_assert_eq(st.c[ST_SHADOW_RAYS], 2);
+    cr_assert_eq(log.light[0], 0);
+    cr_assert_eq(log.light[1], 2);
+    assert_vec3_eq(log.from[0], v3(0, 0, 1e-6));
+    assert_vec3_eq(log.passed[0], v3(0.25, 0.25, 0.25));
+    assert_vec3_eq(log.passed[1], v3(1, 1, 1));
 }

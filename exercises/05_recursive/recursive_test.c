@@ -25,7 +25,7 @@ static void setup(void)
     scene_init(&s);
     s.ambient = 1;
     memset(&st, 0, sizeof st);
-    tr = (tracer){.s = &s, .shadow = {.bias = BIAS, .transparent = SHADOW_OPAQUE}, .max_depth = 5,
+    tr = (tracer){.ctx = {.s = &s}, .shadow = {.bias = BIAS, .transparent = SHADOW_OPAQUE}, .max_depth = 5,
                   .min_weight = 1.0 / 256};
 }
 
@@ -59,13 +59,76 @@ static int add_sphere(vec3 c, double r, int material)
     return scene_add_prim(&s, p);
 }
 
-/* Traces r as an eye ray, recording its tree in a new root node. */
-static trace_node *trace_tree(ray r, vec3 *value)
+/* The rays of one trace as trace() tells its observer of them: a small tree
+ * of what the tests look at (stage 06 records the full one). */
+typedef struct node {
+    ray_kind kind;
+    int depth;
+    ray r;
+    double factor, weight, t;
+    bool hit, entering;
+    vec3 value;
+    struct node *child[2], *parent;
+} node;
+
+typedef struct {
+    ray_observer base;
+    node *root, *at;
+} recorder;
+
+static void on_ray(ray_observer *o, ray_kind kind, ray r, int depth, double factor, double weight)
 {
-    trace_node *root = calloc(1, sizeof *root);
-    cr_assert_not_null(root);
-    *value = trace(&tr, r, 1, 1.0, root, &st);
-    return root;
+    recorder *rec = (recorder *)o;
+    node *n = calloc(1, sizeof *n);
+    cr_assert_not_null(n);
+    *n = (node){.kind = kind, .depth = depth, .r = r, .factor = factor, .weight = weight, .parent = rec->at};
+    if (rec->at) {
+        cr_assert_null(rec->at->child[kind == RAY_TRANSMIT], "one ray of each kind per hit");
+        rec->at->child[kind == RAY_TRANSMIT] = n;
+    } else {
+        rec->root = n;
+    }
+    rec->at = n;
+}
+
+static void on_hit(ray_observer *o, ray r, const hit *h, vec3 local)
+{
+    recorder *rec = (recorder *)o;
+    rec->at->hit = true;
+    rec->at->t = h->t;
+    rec->at->entering = v3_dot(h->n, r.d) < 0;
+    rec->at->value = local;
+}
+
+static double on_child(ray_observer *o, vec3 value, double t)
+{
+    recorder *rec = (recorder *)o;
+    cr_assert(rec->at->hit ? t == rec->at->t : t == INFINITY, "the child event carries the hit's distance");
+    rec->at->value = value;
+    rec->at = rec->at->parent;
+    return 1;
+}
+
+static void free_tree(node *n)
+{
+    if (!n)
+        return;
+    free_tree(n->child[0]);
+    free_tree(n->child[1]);
+    free(n);
+}
+
+/* Traces r as an eye ray and returns the tree of its rays. */
+static node *trace_tree(ray r, vec3 *value)
+{
+    recorder rec = {.base = {.ray = on_ray, .hit = on_hit, .child = on_child}};
+    tracer watched = tr;
+    watched.ctx.observer = &rec.base;
+    *value = trace(&watched, r, 1, 1.0, &st);
+    cr_assert_not_null(rec.root);
+    cr_assert_eq(rec.at, rec.root, "every ray but the eye ray ended with a child event");
+    rec.root->value = *value;
+    return rec.root;
 }
 
 /* How many depths saw at least one ray. */
@@ -101,7 +164,7 @@ Test(recursive, mirror_adds_ks_times_what_it_sees)
     add_square(-2, 5, true, add_material(v3(1, 1, 1), 0, 0.5, 0, 1));
     add_square(5, 5, false, add_material(BACKDROP, 1, 0, 0, 1));
     intersect_prepare(&s);
-    assert_vec3_eq(trace(&tr, DOWN, 1, 1, NULL, &st), v3(0.1, 0.2, 0.3));
+    assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(0.1, 0.2, 0.3));
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 1);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 0);
     cr_assert_eq(st.c[ST_EYE_HITS], 1);
@@ -124,7 +187,7 @@ Test(recursive, mirror_value_is_phong_local_plus_ks_times_reflected)
     light l = {.pos = {0, 0, 3}, .color = {1, 1, 1}, .has_color = true};
     scene_add_light(&s, l);
     intersect_prepare(&s);
-    assert_vec3_eq(trace(&tr, DOWN, 1, 1, NULL, &st), v3(1.7, 1.9, 2.1));
+    assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(1.7, 1.9, 2.1));
     cr_assert_eq(st.c[ST_SHADOW_RAYS], 2);
     cr_assert_eq(st.c[ST_SHADOW_HITS], 0);
 }
@@ -137,18 +200,18 @@ Test(recursive, pane_adds_t_times_what_is_behind)
     add_square(-5, 5, true, add_material(BACKDROP, 1, 0, 0, 1));
     intersect_prepare(&s);
     vec3 value;
-    trace_node *root = trace_tree(DOWN, &value);
+    node *root = trace_tree(DOWN, &value);
     assert_vec3_eq(value, v3(0.06, 0.12, 0.18));
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 0);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 1);
     cr_assert_null(root->child[0]);
     cr_assert_not_null(root->child[1]);
-    cr_assert_eq(root->child[1]->kind, NODE_TRANSMIT);
+    cr_assert_eq(root->child[1]->kind, RAY_TRANSMIT);
     cr_assert_float_eq(root->child[1]->factor, 0.3, EPS);
     cr_assert_float_eq(root->child[1]->weight, 0.3, EPS);
     assert_vec3_eq(root->child[1]->r.d, v3(0, 0, -1));
     cr_assert(root->entering);
-    trace_node_free(root);
+    free_tree(root);
 }
 
 /* ------------------------------------------------------------ stop rules */
@@ -172,11 +235,11 @@ Test(recursive, max_depth_one_spawns_nothing)
     add_square(5, 5, false, add_material(BACKDROP, 1, 0, 0, 1));
     intersect_prepare(&s);
     tr.max_depth = 1;
-    assert_vec3_eq(trace(&tr, DOWN, 1, 1, NULL, &st), v3(0.5, 0.5, 0.5));
+    assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(0.5, 0.5, 0.5));
     cr_assert_eq(st.c[ST_REFLECT_RAYS] + st.c[ST_REFRACT_RAYS], 0);
     cr_assert_eq(depths_used(), 1);
     tr.max_depth = 2;
-    assert_vec3_eq(trace(&tr, DOWN, 1, 1, NULL, &st), v3(0.6, 0.7, 0.8));
+    assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(0.6, 0.7, 0.8));
 }
 
 Test(recursive, max_depth_is_the_deepest_ray_between_facing_mirrors)
@@ -187,7 +250,7 @@ Test(recursive, max_depth_is_the_deepest_ray_between_facing_mirrors)
     for (int depth = 1; depth <= 12; depth++) {
         memset(&st, 0, sizeof st);
         tr.max_depth = depth;
-        trace(&tr, r, 1, 1, NULL, &st);
+        trace(&tr, r, 1, 1, &st);
         cr_assert_eq(depths_used(), depth, "max_depth %d", depth);
         for (int d = 1; d <= depth; d++)
             cr_assert_eq(st.rays_by_depth[d], 1, "max_depth %d, depth %d", depth, d);
@@ -201,14 +264,14 @@ Test(recursive, miss_returns_the_background_and_spawns_nothing)
     add_square(-2, 5, true, add_material(v3(1, 1, 1), 0.5, 0.5, 0, 1));
     intersect_prepare(&s);
     vec3 value;
-    trace_node *root = trace_tree(make_ray(v3(0, 0, 0), v3(0, 0, 1)), &value);
+    node *root = trace_tree(make_ray(v3(0, 0, 0), v3(0, 0, 1)), &value);
     assert_vec3_eq(value, s.background);
     cr_assert_not(root->hit);
     cr_assert_null(root->child[0]);
     cr_assert_null(root->child[1]);
     cr_assert_eq(rays_total(), 1);
     cr_assert_eq(st.c[ST_EYE_HITS], 0);
-    trace_node_free(root);
+    free_tree(root);
 
     /* The mirror's reflected ray leaves the scene: local 0.5 + 0.5 ×
      * background, and the missing ray has no children. */
@@ -219,7 +282,7 @@ Test(recursive, miss_returns_the_background_and_spawns_nothing)
     cr_assert_null(root->child[0]->child[0]);
     cr_assert_null(root->child[0]->child[1]);
     cr_assert_eq(depths_used(), 2);
-    trace_node_free(root);
+    free_tree(root);
 }
 
 Test(recursive, min_weight_stops_a_ray_whose_weight_would_fall_below_it)
@@ -233,7 +296,7 @@ Test(recursive, min_weight_stops_a_ray_whose_weight_would_fall_below_it)
     tr.max_depth = 20;
     tr.min_weight = 0.2;
     vec3 value;
-    trace_node *root = trace_tree(r, &value);
+    node *root = trace_tree(r, &value);
     assert_vec3_eq(value, v3_scale(c, 1.75));
     cr_assert_eq(depths_used(), 3);
     cr_assert_eq(st.rays_by_depth[3], 1);
@@ -241,7 +304,7 @@ Test(recursive, min_weight_stops_a_ray_whose_weight_would_fall_below_it)
     cr_assert_float_eq(root->child[0]->weight, 0.5, EPS);
     cr_assert_float_eq(root->child[0]->child[0]->weight, 0.25, EPS);
     cr_assert_null(root->child[0]->child[0]->child[0]);
-    trace_node_free(root);
+    free_tree(root);
 
     /* The rule is "≥": exactly 0.25 is still traced, one ulp more is not;
      * 0.125 lets the fourth ray through. */
@@ -250,7 +313,7 @@ Test(recursive, min_weight_stops_a_ray_whose_weight_would_fall_below_it)
     for (int i = 0; i < 4; i++) {
         memset(&st, 0, sizeof st);
         tr.min_weight = cases[i].w;
-        assert_vec3_eq(trace(&tr, r, 1, 1, NULL, &st), v3_scale(c, cases[i].sum));
+        assert_vec3_eq(trace(&tr, r, 1, 1, &st), v3_scale(c, cases[i].sum));
         cr_assert_eq(depths_used(), cases[i].depths, "min_weight %.17g", cases[i].w);
     }
 }
@@ -274,18 +337,17 @@ Test(recursive, total_internal_reflection_reflects_ks_plus_t)
     s.background = v3(0.1, 0.2, 0.3);
     double th = 3.14159265358979323846 / 3;
     vec3 value;
-    trace_node *root = trace_tree(from_inside(th), &value);
+    node *root = trace_tree(from_inside(th), &value);
     assert_vec3_eq(value, v3(0.08, 0.16, 0.24));
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 1);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 0);
     cr_assert_not(root->entering);
-    cr_assert(root->tir);
-    cr_assert_null(root->child[1]);
-    cr_assert_eq(root->child[0]->kind, NODE_REFLECT);
+    cr_assert_null(root->child[1], "total internal reflection: no transmitted ray");
+    cr_assert_eq(root->child[0]->kind, RAY_REFLECT);
     cr_assert_float_eq(root->child[0]->factor, 0.8, EPS);
     cr_assert_float_eq(root->child[0]->weight, 0.8, EPS);
     assert_vec3_eq(root->child[0]->r.d, v3(sin(th), 0, -cos(th)));
-    trace_node_free(root);
+    free_tree(root);
 }
 
 Test(recursive, below_the_critical_angle_both_rays_with_their_own_weights)
@@ -295,18 +357,17 @@ Test(recursive, below_the_critical_angle_both_rays_with_their_own_weights)
     s.background = v3(0.1, 0.2, 0.3);
     double th = 3.14159265358979323846 / 6;
     vec3 value;
-    trace_node *root = trace_tree(from_inside(th), &value);
+    node *root = trace_tree(from_inside(th), &value);
     assert_vec3_eq(value, v3(0.08, 0.16, 0.24));
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 1);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 1);
-    cr_assert_not(root->tir);
     cr_assert_float_eq(root->child[0]->factor, 0.2, EPS);
     cr_assert_float_eq(root->child[1]->factor, 0.6, EPS);
     /* out of the glass: sin θt = 0.75, cos θt = √(1 − 0.5625) */
     assert_vec3_eq(root->child[1]->r.d, v3(0.75, 0, sqrt(0.4375)));
     cr_assert(root->child[1]->r.o.z > 0, "the transmitted ray leaves from the far side");
     cr_assert(root->child[0]->r.o.z < 0, "the reflected ray from the near side");
-    trace_node_free(root);
+    free_tree(root);
 }
 
 Test(recursive, spd_rule_reflects_from_transmitting_surfaces)
@@ -319,14 +380,14 @@ Test(recursive, spd_rule_reflects_from_transmitting_surfaces)
     add_square(-2, 5, true, add_material(v3(1, 1, 1), 0, 0, 0.5, 1.5));
     intersect_prepare(&s);
     tr.min_weight = 0;
-    vec3 normal = trace(&tr, DOWN, 1, 1, NULL, &st);
+    vec3 normal = trace(&tr, DOWN, 1, 1, &st);
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 0);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 1);
     assert_vec3_eq(normal, v3(0.05, 0.1, 0.15));
 
     memset(&st, 0, sizeof st);
     tr.spd = true;
-    vec3 spd = trace(&tr, DOWN, 1, 1, NULL, &st);
+    vec3 spd = trace(&tr, DOWN, 1, 1, &st);
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 1);
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 1);
     assert_vec3_eq(spd, normal);
@@ -341,11 +402,11 @@ Test(recursive, through_the_centre_of_a_glass_sphere_straight_on)
     add_sphere(v3(0, 0, -5), 1, add_material(v3(1, 1, 1), 0, 0, 0.9, 1.5));
     intersect_prepare(&s);
     vec3 value;
-    trace_node *root = trace_tree(DOWN, &value);
+    node *root = trace_tree(DOWN, &value);
     assert_vec3_eq(value, v3_scale(s.background, 0.81));
     cr_assert_eq(st.c[ST_REFRACT_RAYS], 2);
     cr_assert_eq(st.c[ST_REFLECT_RAYS], 0);
-    trace_node *in = root->child[1], *out = in ? in->child[1] : NULL;
+    node *in = root->child[1], *out = in ? in->child[1] : NULL;
     cr_assert(root->entering);
     cr_assert_not_null(out);
     cr_assert_not(in->entering);
@@ -357,7 +418,7 @@ Test(recursive, through_the_centre_of_a_glass_sphere_straight_on)
     assert_vec3_eq(out->r.d, v3(0, 0, -1));
     cr_assert_not(out->hit);
     cr_assert_float_eq(out->weight, 0.81, EPS);
-    trace_node_free(root);
+    free_tree(root);
 }
 
 Test(recursive, a_glass_slab_shifts_the_ray_but_keeps_its_direction)
@@ -371,19 +432,19 @@ Test(recursive, a_glass_slab_shifts_the_ray_but_keeps_its_direction)
     intersect_prepare(&s);
     vec3 d = v3(0.5, 0, -sqrt(3.0) / 2);
     vec3 value;
-    trace_node *root = trace_tree(make_ray(v3(0, 0, 1), d), &value);
-    trace_node *in = root->child[1], *out = in ? in->child[1] : NULL;
+    node *root = trace_tree(make_ray(v3(0, 0, 1), d), &value);
+    node *in = root->child[1], *out = in ? in->child[1] : NULL;
     cr_assert_not_null(out);
     cr_assert(root->entering);
     cr_assert_not(in->entering);
     assert_vec3_eq(in->r.d, v3(1.0 / 3, 0, -2 * sqrt(2.0) / 3));
     assert_vec3_eq(out->r.d, d);
-    trace_node_free(root);
+    free_tree(root);
 }
 
 /* ---------------------------------------------------- recording the tree */
 
-static int count_nodes(const trace_node *n)
+static int count_nodes(const node *n)
 {
     if (!n)
         return 0;
@@ -393,11 +454,11 @@ static int count_nodes(const trace_node *n)
     return 1 + count_nodes(n->child[0]) + count_nodes(n->child[1]);
 }
 
-Test(recursive, recording_the_tree_changes_no_counter_and_no_colour)
+Test(recursive, an_observer_hears_every_ray_and_changes_no_counter_and_no_colour)
 {
     /* A mirror sphere, a glass sphere, a wall and a light; a fan of rays
-     * traced once without and once with a tree.  The tree has one node per
-     * ray counted. */
+     * traced once without and once with an observer.  It hears one ray per
+     * ray counted, and changes nothing. */
     s.background = v3(0.3, 0.5, 0.7);
     s.ambient = 0.1;
     add_square(-8, 3, true, add_material(v3(0.8, 0.8, 0.8), 0.8, 0.2, 0, 1));
@@ -411,24 +472,40 @@ Test(recursive, recording_the_tree_changes_no_counter_and_no_colour)
     for (int j = 0; j < 16; j++)
         for (int i = 0; i < 16; i++) {
             ray r = make_ray(v3(0, 0, 0), v3_normalize(v3((i - 7.5) / 8, (j - 7.5) / 16, -1)));
-            vec3 a = trace(&tr, r, 1, 1, NULL, &plain);
-            stats one = {0};
-            trace_node *root = calloc(1, sizeof *root);
-            cr_assert_not_null(root);
-            vec3 b = trace(&tr, r, 1, 1, root, &one);
+            vec3 a = trace(&tr, r, 1, 1, &plain);
+            memset(&st, 0, sizeof st);
+            vec3 b;
+            node *root = trace_tree(r, &b); /* counts into st */
             cr_assert(a.x == b.x && a.y == b.y && a.z == b.z, "ray %d,%d", i, j);
-            assert_vec3_eq(root->value, b);
-            uint64_t n = 0;
-            for (int d = 0; d <= STATS_MAX_DEPTH; d++)
-                n += one.rays_by_depth[d];
+            uint64_t n = rays_total();
             cr_assert_eq((uint64_t)count_nodes(root), n);
-            cr_assert_eq(n, 1 + one.c[ST_REFLECT_RAYS] + one.c[ST_REFRACT_RAYS]);
-            stats_merge(&recorded, &one);
-            trace_node_free(root);
+            cr_assert_eq(n, 1 + st.c[ST_REFLECT_RAYS] + st.c[ST_REFRACT_RAYS]);
+            stats_merge(&recorded, &st);
+            free_tree(root);
         }
     cr_assert(memcmp(&plain, &recorded, sizeof plain) == 0);
     cr_assert_gt(plain.c[ST_REFRACT_RAYS], 0, "the fan must meet the glass");
     cr_assert_gt(plain.c[ST_REFLECT_RAYS], 0);
+}
+
+static double halve(ray_observer *o, vec3 value, double t)
+{
+    (void)o, (void)value;
+    cr_assert_float_eq(t, 7, 1e-6, "the backdrop is 7 from the mirror");
+    return 0.5;
+}
+
+Test(recursive, the_child_event_scales_what_a_ray_brings_back)
+{
+    /* The mirror of the first test, with an observer whose child event
+     * returns 0.5 (as stage 06's distance attenuation does): 0.5 × Ks 0.5 ×
+     * BACKDROP.  The eye ray is not scaled: it has no parent. */
+    add_square(-2, 5, true, add_material(v3(1, 1, 1), 0, 0.5, 0, 1));
+    add_square(5, 5, false, add_material(BACKDROP, 1, 0, 0, 1));
+    intersect_prepare(&s);
+    ray_observer scale = {.child = halve};
+    tr.ctx.observer = &scale;
+    assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(0.05, 0.1, 0.15));
 }
 
 /* ------------------------------------------------------------- options */

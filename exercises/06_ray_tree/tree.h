@@ -3,9 +3,11 @@
  * Stage 05's trace() already stands every pixel on a binary ray tree: the
  * eye ray at the root, each hit spawning a reflected ray (left child) and a
  * transmitted ray (right child).  This lesson makes the tree visible: it
- * records the tree of one pixel (trace_node, recursive.h), checks the rule
- * that makes a pixel out of it, and counts how big the trees of a whole
- * image are.
+ * records the tree of one pixel (trace_node below) by watching trace()'s
+ * rays as a ray_observer (common/query.h), so that the pixel and its tree
+ * come from the one code path; it checks the rule that makes a pixel out of
+ * the tree, adds the slide's distance attenuation, and counts how big the
+ * trees of a whole image are.
  *
  * The accumulation rule ("The Ray Tree"): a node's value is its local colour
  * plus what each child brings back, scaled on the way up by the child's
@@ -20,7 +22,8 @@
  *        traces the eye ray through film position (px, py) (the pixel
  *        centre of (X, Y) is (X + ½, Y + ½)) and returns its whole tree, or
  *        NULL when out of memory; free it with trace_node_free.  The value
- *        at the root is what recursive_sample returns at (px, py).
+ *        at the root is what recursive_sample returns at (px, py), bit for
+ *        bit: the recorder only watches.
  *   tree_node_sum(node)
  *        the accumulation rule above, computed from the node's local colour
  *        and its children's recorded values (what trace() should have stored
@@ -36,12 +39,22 @@
  *        a table of the rays at each depth and of the tree sizes, from a
  *        whole render's counters.
  *
+ * Distance attenuation ("Ray-Tracing Tree": each node's intensity "is
+ * attenuated by the distance from the parent surface"):
+ *   tree_attenuation   a ray_observer whose child event returns
+ *                      1 / (a + b d + c d²) for a ray whose hit is d away
+ *                      (1 for a miss: it comes from no distance).  Installed
+ *                      as the tracer's observer (tree_attenuate), it
+ *                      changes the image; tree_record keeps it while it
+ *                      records.
+ *
  * The stage's options:
  *   tree_add_options(table, n, c)     --tree, --tree-out, --tree-stats,
  *                                     --distance-attenuation; returns the new count
  *   tree_apply_options(c, tr, width, height, program)
  *        parses --tree X,Y (a pixel of the width × height image) and
- *        --distance-attenuation a,b,c (a > 0, b, c ≥ 0) into c and tr.
+ *        --distance-attenuation a,b,c (a > 0, b, c ≥ 0) into c, and makes
+ *        c->attenuation tr's observer when it is given.
  *        A usage error prints "program: message" and returns 2; a --tree-out
  *        PREFIX whose files cannot be written (checked before the render)
  *        returns 1; else 0.
@@ -56,7 +69,47 @@
 #include "cli.h"
 #include "render.h"
 
+/* A shadow ray from a node's hit point: the light, where it left, and the
+ * light that got through per channel (0 blocked, 1 lit, between: filtered). */
+typedef struct {
+    int light;
+    vec3 from;
+    vec3 passed;
+} trace_shadow;
+
+/* One ray of a ray tree, as trace() cast it. */
+typedef struct trace_node {
+    ray_kind kind;
+    int depth;
+    ray r;
+    bool hit;            /* false: the ray left the scene */
+    int prim;            /* what it hit (when hit) */
+    double t;            /* distance to the hit (the ray is unit length) */
+    vec3 p, n;           /* the hit point and the shading normal facing the ray */
+    bool entering;       /* a transmitting hit: the ray enters the object */
+    bool tir;            /* total internal reflection happened here */
+    vec3 local;          /* local colour (Phong with shadows), or the background on a miss */
+    double factor;       /* the material's weight toward the parent: 1 (eye), Ks (+T at TIR), T */
+    double distance_attenuation; /* 1/(a + b t + c t²) toward the parent, 1 when off */
+    double weight;       /* accumulated weight from the eye: product of factors */
+    vec3 value;          /* local + the children's factor × attenuation × value */
+    struct trace_node *child[2]; /* [0] reflection (left), [1] transmission (right) */
+    struct trace_node *parent;   /* NULL at the root */
+    int nshadow;         /* the shadow rays of the local colour, in light order */
+    trace_shadow *shadow;
+} trace_node;
+
+typedef struct {
+    ray_observer base;
+    double a, b, c;
+} tree_attenuation;
+
 trace_node *tree_record(const tracer *tr, double px, double py, stats *st);
+void trace_node_free(trace_node *node);
+/* Makes *at (which must outlive tr's renders) tr's observer with these
+ * coefficients; tree_attenuation_of(tr) finds it again (NULL: none). */
+void tree_attenuate(tracer *tr, tree_attenuation *at, double a, double b, double c);
+const tree_attenuation *tree_attenuation_of(const tracer *tr);
 vec3 tree_node_sum(const trace_node *node);
 int tree_count(const trace_node *node);
 int tree_depth(const trace_node *node);
@@ -66,9 +119,10 @@ void tree_print_stats(FILE *fp, const stats *st);
 typedef struct {
     const char *tree;        /* "X,Y" as given, NULL: no tree */
     const char *out;         /* file prefix of the dumps (default "tree") */
-    const char *attenuation; /* "a,b,c" as given, NULL: off */
+    const char *attenuate;   /* "a,b,c" as given, NULL: off */
     bool stats;              /* --tree-stats */
     int x, y;                /* the pixel, after tree_apply_options */
+    tree_attenuation attenuation; /* tr's observer when attenuate is given */
 } tree_cli;
 
 int tree_add_options(cli_option *table, int n, tree_cli *c);

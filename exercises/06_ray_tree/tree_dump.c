@@ -4,7 +4,7 @@
  *            drawn so that left (reflection) and right (transmission) stay
  *            apart
  * Slides:    "The Ray Tree"
- * Builds on: 05_recursive (trace_node), 06_ray_tree/tree.c (tree_record)
+ * Builds on: 06_ray_tree/tree.c (trace_node, tree_record)
  * New:       tree_write_text(), tree_write_dot(), tree_write_json(),
  *            tree_dump(), tree_dump_pixel()
  */
@@ -25,9 +25,9 @@ extern char **environ; /* POSIX: the environment dot inherits (declared by no he
 
 /* ---------------------------------------------------------------- what a node is */
 
-static const char *kind_name(trace_node_kind k)
+static const char *kind_name(ray_kind k)
 {
-    return k == NODE_EYE ? "eye" : k == NODE_REFLECT ? "reflect" : "transmit";
+    return k == RAY_EYE ? "eye" : k == RAY_REFLECT ? "reflect" : "transmit";
 }
 
 /* The material term the node's value is scaled by on the way up: at total
@@ -37,7 +37,7 @@ static const char *factor_name(const trace_node *n, const trace_node *parent)
 {
     if (!parent)
         return "eye";
-    if (n->kind == NODE_TRANSMIT)
+    if (n->kind == RAY_TRANSMIT)
         return "T";
     return parent->tir ? "Ks+T" : "Ks";
 }
@@ -79,7 +79,7 @@ enum { UNIT = 3, MAX_PREFIX = UNIT * (STATS_MAX_DEPTH + 1) + 1 };
 static void text_node(FILE *fp, const tree_view *v, const trace_node *n, const trace_node *parent, char *prefix,
                       int plen, bool last, int *next)
 {
-    const scene *s = v->tr->s;
+    const scene *s = v->tr->ctx.s;
     const char *branch = !parent ? "" : last ? "`- " : "+- ";
     const char *side = !parent ? "" : last ? "   " : "|  ";
     const char *down = n->child[0] || n->child[1] ? "|  " : "   ";
@@ -117,12 +117,15 @@ static void text_node(FILE *fp, const tree_view *v, const trace_node *n, const t
         const trace_shadow *sh = &n->shadow[i];
         fprintf(fp, "%s%s%sshadow ray to light %d from (%.6g, %.6g, %.6g): ", prefix, side, down, sh->light,
                 sh->from.x, sh->from.y, sh->from.z);
-        if (sh->passed == 1)
+        vec3 p = sh->passed;
+        if (p.x == 1 && p.y == 1 && p.z == 1)
             fprintf(fp, "lit\n");
-        else if (sh->passed == 0)
+        else if (p.x == 0 && p.y == 0 && p.z == 0)
             fprintf(fp, "blocked\n");
+        else if (p.x == p.y && p.y == p.z)
+            fprintf(fp, "passes %.6g of the light\n", p.x);
         else
-            fprintf(fp, "passes %.6g of the light\n", sh->passed);
+            fprintf(fp, "passes (%.6g, %.6g, %.6g) of the light\n", p.x, p.y, p.z);
     }
 
     /* The children, reflection first, one level further in. */
@@ -142,12 +145,12 @@ void tree_write_text(FILE *fp, const tree_view *v)
 {
     const trace_node *root = v->root;
     fprintf(fp, "ray tree of pixel (%d, %d), eye ray through film (%.6g, %.6g) of %s\n", v->x, v->y, v->px, v->py,
-            v->tr->s->path);
+            v->tr->ctx.s->path);
     fprintf(fp, "%d rays, deepest %d (max depth %d, min weight %.6g", tree_count(root), tree_depth(root),
             v->tr->max_depth, v->tr->min_weight);
-    if (v->tr->attenuate)
-        fprintf(fp, ", distance attenuation 1/(%g + %g d + %g d^2)", v->tr->atten_a, v->tr->atten_b,
-                v->tr->atten_c);
+    const tree_attenuation *at = tree_attenuation_of(v->tr);
+    if (at)
+        fprintf(fp, ", distance attenuation 1/(%g + %g d + %g d^2)", at->a, at->b, at->c);
     int count[STATS_MAX_DEPTH + 1] = {0};
     count_by_depth(root, count, STATS_MAX_DEPTH);
     fprintf(fp, ")\nrays at depth 1, 2, ...:");
@@ -171,9 +174,9 @@ static void dot_swatch(FILE *fp, vec3 c)
  * the value with a swatch of their (tone-mapped) colour. */
 static void dot_node_label(FILE *fp, const tree_view *v, const trace_node *n, int id)
 {
-    const scene *s = v->tr->s;
-    static const char *const fill[] = {[NODE_EYE] = "#ffffff", [NODE_REFLECT] = "#dde8ff",
-                                       [NODE_TRANSMIT] = "#ddf5e0"};
+    const scene *s = v->tr->ctx.s;
+    static const char *const fill[] = {[RAY_EYE] = "#ffffff", [RAY_REFLECT] = "#dde8ff",
+                                       [RAY_TRANSMIT] = "#ddf5e0"};
     fprintf(fp, "  n%d [fillcolor=\"%s\"%s, label=<<TABLE BORDER=\"0\" CELLSPACING=\"1\" CELLPADDING=\"1\">\n",
             id, n->hit ? fill[n->kind] : "#eeeeee", n->hit ? "" : ", style=\"rounded,filled,dashed\"");
     fprintf(fp, "    <TR><TD COLSPAN=\"2\"><B>#%d %s</B>, depth %d</TD></TR>\n", id, kind_name(n->kind), n->depth);
@@ -202,7 +205,7 @@ static void dot_node_label(FILE *fp, const tree_view *v, const trace_node *n, in
 static void dot_edge(FILE *fp, int from, int to, const trace_node *child, const trace_node *parent)
 {
     fprintf(fp, "  n%d -> n%d [color=\"%s\", label=\"%s %.3g", from, to,
-            child->kind == NODE_TRANSMIT ? "#2a8a3a" : "#2a4fb0", factor_name(child, parent), child->factor);
+            child->kind == RAY_TRANSMIT ? "#2a8a3a" : "#2a4fb0", factor_name(child, parent), child->factor);
     if (child->distance_attenuation != 1)
         fprintf(fp, " x %.3g", child->distance_attenuation);
     fprintf(fp, "\"];\n");
@@ -240,7 +243,7 @@ void tree_write_dot(FILE *fp, const tree_view *v)
     fprintf(fp, "digraph ray_tree {\n");
     fprintf(fp, "  graph [ordering=out, nodesep=0.15, ranksep=0.35, fontname=\"Helvetica\", fontsize=12, labelloc=t,\n");
     fprintf(fp, "         label=\"ray tree of pixel (%d, %d) of ", v->x, v->y);
-    dot_name(fp, v->tr->s->path);
+    dot_name(fp, v->tr->ctx.s->path);
     fprintf(fp, ": %d rays, value (%.3g, %.3g, %.3g)\\nleft: reflection (Ks), right: transmission (T)\"];\n",
             tree_count(v->root), v->root->value.x, v->root->value.y, v->root->value.z);
     fprintf(fp, "  node [shape=box, style=\"rounded,filled\", fontname=\"Helvetica\", fontsize=9, margin=\"0.04,0.02\"];\n");
@@ -281,7 +284,7 @@ static void json_key(FILE *fp, int indent, const char *key)
 static void json_node(FILE *fp, const tree_view *v, const trace_node *n, const trace_node *parent, int indent,
                       int *next)
 {
-    const scene *s = v->tr->s;
+    const scene *s = v->tr->ctx.s;
     fprintf(fp, "{\n%*s\"id\": %d", indent + 2, "", (*next)++);
     int in = indent + 2;
     json_key(fp, in, "kind");
@@ -338,7 +341,11 @@ static void json_node(FILE *fp, const tree_view *v, const trace_node *n, const t
         fprintf(fp, "%s{\"light\": %d, \"origin\": ", i ? ", " : "", n->shadow[i].light);
         json_vec(fp, n->shadow[i].from);
         fputs(", \"passed\": ", fp);
-        json_number(fp, n->shadow[i].passed);
+        vec3 p = n->shadow[i].passed; /* grey: one number, a colour: three */
+        if (p.x == p.y && p.y == p.z)
+            json_number(fp, p.x);
+        else
+            json_vec(fp, p);
         fputc('}', fp);
     }
     fputc(']', fp);
@@ -357,7 +364,7 @@ void tree_write_json(FILE *fp, const tree_view *v)
 {
     const tracer *tr = v->tr;
     fprintf(fp, "{\n  \"scene\": \"");
-    for (const char *c = tr->s->path; *c; c++) /* a path may hold quotes or backslashes */
+    for (const char *c = tr->ctx.s->path; *c; c++) /* a path may hold quotes or backslashes */
         if (*c == '"' || *c == '\\')
             fprintf(fp, "\\%c", *c);
         else if ((unsigned char)*c < 0x20)
@@ -371,8 +378,9 @@ void tree_write_json(FILE *fp, const tree_view *v)
     fprintf(fp, "],\n  \"max_depth\": %d,\n  \"min_weight\": ", tr->max_depth);
     json_number(fp, tr->min_weight);
     fputs(",\n  \"distance_attenuation\": ", fp);
-    if (tr->attenuate)
-        json_vec(fp, v3(tr->atten_a, tr->atten_b, tr->atten_c));
+    const tree_attenuation *at = tree_attenuation_of(tr);
+    if (at)
+        json_vec(fp, v3(at->a, at->b, at->c));
     else
         fputs("null", fp);
     fprintf(fp, ",\n  \"rays\": %d,\n  \"deepest\": %d,\n  \"rays_by_depth\": [", tree_count(v->root),

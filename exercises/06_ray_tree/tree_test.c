@@ -85,8 +85,8 @@ Test(tree, node_sum_known_answer)
     /* local (0.1, 0.2, 0.3); the reflection brings (1, 1, 1) at Ks 0.5 and
      * attenuation 0.5 (+0.25 each), the transmission (2, 0, 0) at T 0.25 and
      * attenuation 1 (+0.5 red): (0.85, 0.45, 0.55). */
-    trace_node left = {.kind = NODE_REFLECT, .value = v3(1, 1, 1), .factor = 0.5, .distance_attenuation = 0.5};
-    trace_node right = {.kind = NODE_TRANSMIT, .value = v3(2, 0, 0), .factor = 0.25, .distance_attenuation = 1};
+    trace_node left = {.kind = RAY_REFLECT, .value = v3(1, 1, 1), .factor = 0.5, .distance_attenuation = 0.5};
+    trace_node right = {.kind = RAY_TRANSMIT, .value = v3(2, 0, 0), .factor = 0.25, .distance_attenuation = 1};
     trace_node node = {.local = v3(0.1, 0.2, 0.3), .child = {&left, &right}};
     assert_vec3_eq(tree_node_sum(&node), v3(0.85, 0.45, 0.55));
     node.child[0] = NULL;
@@ -120,8 +120,11 @@ Test(tree, every_node_is_local_plus_its_children)
     tracer tr;
     load_mirrors(&s, &tr, 8, 1.0 / 256);
     for (int attenuate = 0; attenuate < 2; attenuate++) {
-        tr.attenuate = attenuate;
-        tr.atten_a = 1, tr.atten_b = 0.05, tr.atten_c = 0.01;
+        tree_attenuation at;
+        if (attenuate)
+            tree_attenuate(&tr, &at, 1, 0.05, 0.01);
+        else
+            tr.ctx.observer = NULL;
         int nodes = 0;
         for (int y = 8; y < 256; y += 30)
             for (int x = 8; x < 256; x += 30) {
@@ -142,8 +145,11 @@ Test(tree, root_value_is_the_rendered_pixel)
     tracer tr;
     load_mirrors(&s, &tr, 5, 1.0 / 256);
     for (int attenuate = 0; attenuate < 2; attenuate++) {
-        tr.attenuate = attenuate;
-        tr.atten_a = 0.5, tr.atten_b = 0.1, tr.atten_c = 0.02;
+        tree_attenuation at;
+        if (attenuate)
+            tree_attenuate(&tr, &at, 0.5, 0.1, 0.02);
+        else
+            tr.ctx.observer = NULL;
         render_result res = render_tree(&tr, 1, 2);
 
         /* The README's pixel: its tree must be deep for the figure to mean anything. */
@@ -179,8 +185,8 @@ Test(tree, left_is_reflection_right_is_transmission)
     scene s;
     tracer tr;
     parse_scene(GLASS_BEFORE_WALL, &s, &tr, 5, 1.0 / 256);
-    tr.attenuate = true; /* a miss comes from no distance: never attenuated */
-    tr.atten_a = 2, tr.atten_b = 1, tr.atten_c = 1;
+    tree_attenuation at; /* a miss comes from no distance: never attenuated */
+    tree_attenuate(&tr, &at, 2, 1, 1);
     trace_node *root = record(&tr, 16, 16);
     cr_assert(root->hit && root->prim == 0 && root->entering);
     cr_assert_float_eq(root->t, 9, 1e-9);
@@ -188,14 +194,14 @@ Test(tree, left_is_reflection_right_is_transmission)
     const trace_node *left = root->child[0], *right = root->child[1];
     cr_assert_not_null(left);
     cr_assert_not_null(right);
-    cr_assert_eq(left->kind, NODE_REFLECT);
+    cr_assert_eq(left->kind, RAY_REFLECT);
     cr_assert_float_eq(left->factor, 0.3, EPS);
     cr_assert_gt(left->r.d.z, 0.999, "the reflection goes back toward the eye");
     cr_assert_not(left->hit);
     assert_vec3_eq(left->value, v3(0, 0, 1));
     cr_assert_eq(left->distance_attenuation, 1);
 
-    cr_assert_eq(right->kind, NODE_TRANSMIT);
+    cr_assert_eq(right->kind, RAY_TRANSMIT);
     cr_assert_float_eq(right->factor, 0.6, EPS);
     cr_assert_lt(right->r.d.z, -0.999, "the transmission goes on through the sphere");
     cr_assert(right->hit && right->prim == 0 && !right->entering);
@@ -246,7 +252,7 @@ static void check_stops(const scene *s, const trace_node *n, stop_check *sc)
         const trace_node *c = n->child[k];
         if (!c)
             continue;
-        cr_assert_eq(c->kind, k == 0 ? NODE_REFLECT : NODE_TRANSMIT);
+        cr_assert_eq(c->kind, k == 0 ? RAY_REFLECT : RAY_TRANSMIT);
         cr_assert_eq(c->depth, n->depth + 1);
         cr_assert_float_eq(c->weight, n->weight * c->factor, 1e-15);
         check_stops(s, c, sc);
@@ -308,8 +314,8 @@ Test(tree, distance_attenuation_follows_the_formula)
     tracer tr;
     parse_scene(mirror, &s, &tr, 5, 1.0 / 256);
     trace_node *off = record(&tr, 16, 16);
-    tr.attenuate = true;
-    tr.atten_a = a, tr.atten_b = b, tr.atten_c = c;
+    tree_attenuation at;
+    tree_attenuate(&tr, &at, a, b, c);
     trace_node *on = record(&tr, 16, 16);
 
     cr_assert_eq(tree_count(on), 2);
@@ -553,7 +559,7 @@ static int apply(const char *tree, const char *attenuation, tracer *tr, tree_cli
     cli_option table[4];
     tree_add_options(table, 0, c);
     c->tree = tree;
-    c->attenuation = attenuation;
+    c->attenuate = attenuation;
     *tr = (tracer){0};
     return tree_apply_options(c, tr, 256, 200, "tree_test");
 }
@@ -563,7 +569,7 @@ Test(tree, options_take_a_pixel_and_three_coefficients, .init = cr_redirect_stde
     tracer tr;
     tree_cli c;
     cr_assert_eq(apply("128,100", NULL, &tr, &c), 0);
-    cr_assert(c.x == 128 && c.y == 100 && !tr.attenuate);
+    cr_assert(c.x == 128 && c.y == 100 && !tree_attenuation_of(&tr));
     cr_assert_eq(apply("0,0", NULL, &tr, &c), 0);
     cr_assert_eq(apply("255,199", NULL, &tr, &c), 0);
     const char *bad_pixels[] = {"256,0", "0,200", "-1,3", "3", "3,", ",3", "3,4,5", "3.5,2", "a,b", "3;4", ""};
@@ -571,12 +577,13 @@ Test(tree, options_take_a_pixel_and_three_coefficients, .init = cr_redirect_stde
         cr_assert_eq(apply(bad_pixels[i], NULL, &tr, &c), 2, "--tree '%s'", bad_pixels[i]);
 
     cr_assert_eq(apply(NULL, "1,0.5,0.25", &tr, &c), 0);
-    cr_assert(tr.attenuate && tr.atten_a == 1 && tr.atten_b == 0.5 && tr.atten_c == 0.25);
+    const tree_attenuation *at = tree_attenuation_of(&tr);
+    cr_assert(at && at->a == 1 && at->b == 0.5 && at->c == 0.25);
     cr_assert_eq(apply(NULL, "0.001,0,0", &tr, &c), 0);
     const char *bad_abc[] = {"0,1,0", "-1,0,0", "1,-0.1,0", "1,0,-2", "1,2", "1,2,3,4", "nan,0,0", "inf,0,0",
                              "1,,2", "x"};
     for (size_t i = 0; i < sizeof bad_abc / sizeof *bad_abc; i++) {
         cr_assert_eq(apply(NULL, bad_abc[i], &tr, &c), 2, "--distance-attenuation '%s'", bad_abc[i]);
-        cr_assert_not(tr.attenuate);
+        cr_assert_null(tree_attenuation_of(&tr));
     }
 }

@@ -40,7 +40,7 @@ int main(int argc, char **argv)
     if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &tr.cam))
         return stage_fail(&s, "the view is degenerate");
     intersect_prepare(&s);
-    tr.shadow.query = surfaces_query(&sf);
+    tr.ctx.query = surfaces_query(&sf);
 
     /* --------------------------------------------------------------- Loop */
     render_result result;

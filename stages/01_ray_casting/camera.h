@@ -13,6 +13,10 @@
  *        the ray through film position (px, py), px in [0, xres), py in
  *        [0, yres): d = f + 2(px/xres − ½) x + 2(py/yres − ½) y, normalised.
  *        The centre of pixel (i, j) is (i + ½, j + ½).
+ *   camera_eye_ray(c, px, py, st)
+ *        camera_ray, counted: one eye ray, and one ray of depth 1 (the eye
+ *        ray is the root of a pixel's ray tree).  Every stage's pixel starts
+ *        here.
  */
 #ifndef RT_CAMERA_H
 #define RT_CAMERA_H
@@ -20,6 +24,7 @@
 #include <stdbool.h>
 
 #include "scene.h"
+#include "stats.h"
 #include "vec3.h"
 
 typedef struct {
@@ -30,5 +35,6 @@ typedef struct {
 
 bool camera_from_view(const view *v, int xres, int yres, camera *out);
 ray camera_ray(const camera *c, double px, double py);
+ray camera_eye_ray(const camera *c, double px, double py, stats *st);
 
 #endif

@@ -26,10 +26,11 @@
  *        true as soon as any primitive is hit with t in (t_min, t_max): for
  *        shadow rays, where which occluder it is does not matter.
  *
- *   intersect_query_nearest(q, s, ...), intersect_query_any(q, s, ...)
- *        the same questions through a scene_query (common/query.h): q's
- *        functions when it has them, else the two above on s.  Stages 04
- *        onwards ask this way, so later stages can swap the answer.
+ *   ray_nearest(c, r, ...), ray_any(c, r, ...)
+ *        the same questions asked through a tracing context (common/query.h):
+ *        its scene_query when it has one, else the two above on c->s.  Every
+ *        ray of stages 04 onwards asks this way, so later stages can swap
+ *        the answer.
  *
  * st must not be NULL: both searches add the number of ray–primitive tests
  * they made to st->c[ST_ISECT_TESTS].  r.d need not be unit length.
@@ -54,8 +55,7 @@ bool intersect_one(const scene *s, const primitive *prim, ray r, double t_min, d
                    double *beta, double *gamma);
 void intersect_describe(const scene *s, int index, ray r, double t, double beta, double gamma, hit *h);
 bool intersect_any(const scene *s, ray r, double t_min, double t_max, stats *st);
-bool intersect_query_nearest(const scene_query *q, const scene *s, ray r, double t_min, double t_max, hit *h,
-                             stats *st);
-bool intersect_query_any(const scene_query *q, const scene *s, ray r, double t_min, double t_max, stats *st);
+bool ray_nearest(const trace_ctx *c, ray r, double t_min, double t_max, hit *h, stats *st);
+bool ray_any(const trace_ctx *c, ray r, double t_min, double t_max, stats *st);
 
 #endif

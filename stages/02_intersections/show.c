@@ -15,9 +15,7 @@ vec3 show_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r;
     const show_scene *ss = ctx;
-    ray eye = camera_ray(&ss->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    st->rays_by_depth[1]++;
+    ray eye = camera_eye_ray(&ss->cam, px, py, st);
     hit h;
     if (!intersect_nearest(ss->s, eye, ss->cam.hither, INFINITY, &h, st))
         return ss->s->background;

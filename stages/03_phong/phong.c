@@ -78,9 +78,7 @@ vec3 phong_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r;
     const phong_scene *ps = ctx;
-    ray eye = camera_ray(&ps->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    st->rays_by_depth[1]++;
+    ray eye = camera_eye_ray(&ps->cam, px, py, st);
     hit h;
     if (!intersect_nearest(ps->s, eye, ps->cam.hither, INFINITY, &h, st))
         return ps->s->background;

@@ -21,7 +21,7 @@ int main(int argc, char **argv)
     scene s;
     if (stage_load(&opt, PRIM_NFF_KINDS, &s) != 0)
         return 1;
-    shadow_scene ss = {.s = &s};
+    shadow_scene ss = {.ctx = {.s = &s}};
     shadow_apply_options(&ss.shadow, &s, bias, mode);
     if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &ss.cam))
         return stage_fail(&s, "the view is degenerate");

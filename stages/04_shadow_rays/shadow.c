@@ -1,9 +1,10 @@
 /* Stage 04 · Shadow rays
  *
  * Teaches:   a point is lit only if nothing lies between it and the light
- * Slides:    "The Shadow Ray", "Shadow Rays"
+ * Slides:    "The Shadow Ray", "Shadow Rays", "Summary" (shadows of transparent objects)
  * Builds on: 03_phong (phong_facing, phong_ambient, phong_light),
- *            02_intersections (intersect_query_nearest, intersect_query_any)
+ *            02_intersections (ray_nearest, ray_any),
+ *            01_ray_casting (camera_eye_ray)
  * New:       shadow_origin(), shadow_transmittance(), shadow_shade(), shadow_sample()
  */
 #include "shadow.h"
@@ -28,8 +29,9 @@ vec3 shadow_origin(vec3 p, vec3 n, double bias)
     return v3_add(p, v3_scale(n, bias));
 }
 
-static double transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
+vec3 shadow_transmittance(const trace_ctx *c, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
 {
+    const scene *s = c->s;
     vec3 from = shadow_origin(p, n, o->bias);
     vec3 to_light = v3_sub(light_pos, from);
     double dist = v3_length(to_light);
@@ -38,42 +40,38 @@ static double transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, cons
 
     /* BEGIN SOLUTION 4.2: the shadow ray is blocked only by a hit before the light */
     if (o->transparent == SHADOW_OPAQUE) {
-        if (!intersect_query_any(&o->query, s, shadow, 0, dist, st))
-            return 1;
+        if (!ray_any(c, shadow, 0, dist, st))
+            return v3(1, 1, 1);
         st->c[ST_SHADOW_HITS]++;
-        return 0;
+        return v3(0, 0, 0);
     }
     /* END SOLUTION */
 
-    /* BEGIN SOLUTION 4.3: through transmitting occluders, keep T of the light at each surface */
+    /* BEGIN SOLUTION 4.3: through transmitting occluders, keep what each surface lets through */
     /* Walk the occluders front to back; the open interval (t, dist) moves
-     * past each surface found. */
-    double passed = 1, t_from = 0;
+     * past each surface found.  The ray goes straight on: no refraction. */
+    vec3 passed = v3(1, 1, 1);
+    double t_from = 0;
     hit h;
     bool in_the_way = false;
-    while (intersect_query_nearest(&o->query, s, shadow, t_from, dist, &h, st)) {
+    while (ray_nearest(c, shadow, t_from, dist, &h, st)) {
         if (!in_the_way)
             st->c[ST_SHADOW_HITS]++;
         in_the_way = true;
-        passed *= s->materials[s->prims[h.prim].material].t;
-        if (passed == 0)
+        /* filter: T of every channel; color: T times the surface's colour */
+        const material *m = &s->materials[s->prims[h.prim].material];
+        passed = v3_mul(passed, o->transparent == SHADOW_COLOR ? v3_scale(m->color, m->t) : v3(m->t, m->t, m->t));
+        if (passed.x == 0 && passed.y == 0 && passed.z == 0)
             break; /* opaque: nothing more can pass */
         t_from = h.t;
     }
     return passed;
-    /* END SOLUTION, stub: return 0.5; */
+    /* END SOLUTION, stub: return v3(0.5, 0.5, 0.5); */
 }
 
-double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st)
+vec3 shadow_shade(const trace_ctx *c, const hit *h, ray r, const shadow_opts *o, stats *st)
 {
-    double passed = transmittance(s, p, n, light_pos, o, st);
-    if (o->observe)
-        o->observe(o->observe_ctx, shadow_origin(p, n, o->bias), light_pos, passed);
-    return passed;
-}
-
-vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, stats *st)
-{
+    const scene *s = c->s;
     const material *m = &s->materials[s->prims[h->prim].material];
     vec3 n, ns;
     phong_facing(h, r, &n, &ns);
@@ -90,10 +88,12 @@ vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, sta
         if (v3_dot(n, l) <= 0)
             continue;
         /* BEGIN SOLUTION 4.1: light times what the shadow ray lets through */
-        double visible = shadow_transmittance(s, h->p, n, s->lights[i].pos, o, st);
-        if (visible > 0)
-            color = v3_add(color, v3_scale(phong_light(m, ns, v, l, scene_light_color(s, i)), visible));
-        /* END SOLUTION, stub: color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i))); */
+        vec3 visible = shadow_transmittance(c, h->p, n, s->lights[i].pos, o, st);
+        if (visible.x > 0 || visible.y > 0 || visible.z > 0)
+            color = v3_add(color, v3_mul(phong_light(m, ns, v, l, scene_light_color(s, i)), visible));
+        /* END SOLUTION, stub: vec3 visible = v3(1, 1, 1); color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i))); */
+        if (c->observer && c->observer->shadow)
+            c->observer->shadow(c->observer, i, shadow_origin(h->p, n, o->bias), visible);
     }
     return color;
 }
@@ -102,17 +102,15 @@ vec3 shadow_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r;
     const shadow_scene *ss = ctx;
-    ray eye = camera_ray(&ss->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    st->rays_by_depth[1]++;
+    ray eye = camera_eye_ray(&ss->cam, px, py, st);
     hit h;
-    if (!intersect_query_nearest(&ss->shadow.query, ss->s, eye, ss->cam.hither, INFINITY, &h, st))
-        return ss->s->background;
+    if (!ray_nearest(&ss->ctx, eye, ss->cam.hither, INFINITY, &h, st))
+        return ss->ctx.s->background;
     st->c[ST_EYE_HITS]++;
-    return shadow_shade(ss->s, &h, eye, &ss->shadow, st);
+    return shadow_shade(&ss->ctx, &h, eye, &ss->shadow, st);
 }
 
-static const char *const MODES[] = {"opaque", "filter", NULL};
+static const char *const MODES[] = {"opaque", "filter", "color", NULL};
 
 int shadow_add_options(cli_option *table, int n, double *bias, int *mode)
 {
@@ -121,7 +119,9 @@ int shadow_add_options(cli_option *table, int n, double *bias, int *mode)
                               "0 shows shadow acne)",
                               NULL, 0, 1e30};
     table[n++] = (cli_option){"transparent-shadows", OPT_CHOICE, mode, "MODE",
-                              "what a transmitting object does to a shadow ray (default opaque)", MODES, 0, 0};
+                              "what a transmitting object does to a shadow ray: opaque (blocks it, the default), "
+                              "filter (passes T at each surface), color (passes T times its colour)",
+                              MODES, 0, 0};
     return n;
 }
 

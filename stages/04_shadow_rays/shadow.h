@@ -10,15 +10,20 @@
  *        1e-6 of the scene's bounding-box diagonal: far above the rounding
  *        error of a hit point, far below any feature of the scene.
  *   shadow_origin(p, n, bias)        p + bias n
- *   shadow_transmittance(s, p, n, light_pos, o, st)
- *        the fraction of the light that reaches p, whose unit geometric
- *        normal n faces the light: 1 unblocked, 0 blocked; with
- *        SHADOW_FILTER a transmitting occluder (T > 0) passes T of the light
- *        at every surface the ray crosses (a glass sphere: T²).  Counts one
- *        shadow ray, and a shadow hit when anything was in the way.
- *   shadow_shade(s, h, r, o, st)
+ *   shadow_transmittance(c, p, n, light_pos, o, st)
+ *        the light that reaches p from light_pos, per channel, whose unit
+ *        geometric normal n faces the light: (1, 1, 1) unblocked, 0 blocked.
+ *        The slide "Summary" offers three answers for a transmitting
+ *        occluder (T > 0), all of which let the shadow ray go straight
+ *        through (no refraction): SHADOW_OPAQUE blocks it like any other;
+ *        SHADOW_FILTER passes T at every surface crossed (a glass sphere:
+ *        T²); SHADOW_COLOR passes T times the material's colour there (a red
+ *        glass casts a red shadow).  Counts one shadow ray, and a shadow hit
+ *        when anything was in the way.
+ *   shadow_shade(c, h, r, o, st)
  *        Phong (stage 03) with a shadow ray per light; no shadow ray toward a
- *        light the surface faces away from (it gets no light anyway).
+ *        light the surface faces away from (it gets no light anyway).  Tells
+ *        c->observer of each shadow ray.
  *   shadow_sample(ctx, px, py, r, st)   the stage's render_sample_fn
  *   shadow_add_options(table, n, o, mode)
  *        appends the stage's options (--shadow-bias, --transparent-shadows)
@@ -36,31 +41,23 @@
 #include "render.h"
 #include "scene.h"
 
-typedef enum { SHADOW_OPAQUE, SHADOW_FILTER } shadow_mode;
-
-/* Told of every shadow ray: where it left, the light it aimed at, and how
- * much of the light got through (stage 06 lists them in a pixel's ray tree). */
-typedef void (*shadow_observer)(void *ctx, vec3 from, vec3 light_pos, double passed);
+typedef enum { SHADOW_OPAQUE, SHADOW_FILTER, SHADOW_COLOR } shadow_mode;
 
 typedef struct {
     double bias;          /* origin offset along the normal, scene units */
     shadow_mode transparent;
-    scene_query query;    /* how rays find surfaces (common/query.h); zero:
-                           * stage 02's search over every primitive */
-    shadow_observer observe; /* NULL: nobody listens */
-    void *observe_ctx;
 } shadow_opts;
 
 typedef struct {
-    const scene *s;
+    trace_ctx ctx;        /* the scene, and how its rays find surfaces */
     camera cam;
     shadow_opts shadow;
 } shadow_scene;
 
 double shadow_default_bias(const scene *s);
 vec3 shadow_origin(vec3 p, vec3 n, double bias);
-double shadow_transmittance(const scene *s, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st);
-vec3 shadow_shade(const scene *s, const hit *h, ray r, const shadow_opts *o, stats *st);
+vec3 shadow_transmittance(const trace_ctx *c, vec3 p, vec3 n, vec3 light_pos, const shadow_opts *o, stats *st);
+vec3 shadow_shade(const trace_ctx *c, const hit *h, ray r, const shadow_opts *o, stats *st);
 vec3 shadow_sample(const void *ctx, double px, double py, rng *r, stats *st);
 
 int shadow_add_options(cli_option *table, int n, double *bias, int *mode);

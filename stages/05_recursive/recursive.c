@@ -1,9 +1,9 @@
 /* Stage 05 · Recursive ray tracing
  *
  * Teaches:   trace(p, d, step): local + Ks × reflected + T × transmitted, and when to stop
- * Slides:    "Recursive Ray Tracing", "The Ray Tree", "When to Stop"
- * Builds on: 04_shadow_rays (shadow_shade), 03_phong (phong_facing),
- *            02_intersections (intersect_query_nearest), 01_ray_casting (camera_ray)
+ * Slides:    "Recursive Ray Tracer", "When Do We Stop?", "Terminating Ray-Tracing"
+ * Builds on: 04_shadow_rays (shadow_shade, shadow_origin), 03_phong (phong_facing),
+ *            02_intersections (ray_nearest), 01_ray_casting (camera_ray)
  * New:       trace(), recursive_sample(), optics.c
  */
 #include "recursive.h"
@@ -16,177 +16,111 @@
 #include "03_phong/phong.h"
 #include "05_recursive/optics.h"
 
-static void record_miss(trace_node *node, vec3 background)
+/* Every ray of a tree is counted once, at its depth. */
+static void count_ray(stats *st, int depth)
 {
-    node->hit = false;
-    node->local = node->value = background;
-}
-
-/* Distance attenuation of what a secondary ray brings back from distance t
- * (the slide's 1 / (a + b d + c d²)); a miss comes from no distance. */
-static double attenuation(const tracer *tr, double t)
-{
-    if (!tr->attenuate || !isfinite(t))
-        return 1;
-    return 1 / (tr->atten_a + tr->atten_b * t + tr->atten_c * t * t);
-}
-
-static trace_node *new_child(trace_node *parent, int side, trace_node_kind kind, double factor)
-{
-    if (!parent)
-        return NULL;
-    trace_node *c = calloc(1, sizeof *c);
-    if (c) { /* out of memory: the tree just ends here; the image is unchanged */
-        c->kind = kind;
-        c->factor = factor;
-    }
-    parent->child[side] = c;
-    return c;
-}
-
-/* The shadow ray observer while a tree is recorded: one entry a ray. */
-typedef struct {
-    trace_node *node;
-    const scene *s;
-} shadow_recorder;
-
-static void record_shadow(void *ctx, vec3 from, vec3 light_pos, double passed)
-{
-    const shadow_recorder *rec = ctx;
-    trace_node *node = rec->node;
-    int light = -1; /* the light is the one at light_pos */
-    for (int i = 0; i < rec->s->nlights && light < 0; i++) {
-        vec3 q = rec->s->lights[i].pos;
-        if (q.x == light_pos.x && q.y == light_pos.y && q.z == light_pos.z)
-            light = i;
-    }
-    trace_shadow *grown = realloc(node->shadow, (size_t)(node->nshadow + 1) * sizeof *grown);
-    if (!grown)
-        return; /* out of memory: the list just ends; the image is unchanged */
-    node->shadow = grown;
-    node->shadow[node->nshadow++] = (trace_shadow){light, from, passed};
-}
-
-/* trace() with the distance of the hit as a second result (INFINITY on a
- * miss), which the parent needs for distance attenuation. */
-static vec3 trace_at(const tracer *tr, ray r, int depth, double weight, trace_node *node, double *t_hit, stats *st)
-{
-    const scene *s = tr->s;
     st->rays_by_depth[depth < STATS_MAX_DEPTH ? depth : STATS_MAX_DEPTH]++;
-    if (node) {
-        node->r = r;
-        node->depth = depth;
-        node->weight = weight;
-        node->distance_attenuation = 1;
+}
+
+/* The nearest hit along r, told to the observer when it is a miss; eye rays
+ * start at the hither distance, secondary rays at their (already offset)
+ * origin.  On a miss h->t is INFINITY. */
+static bool nearest_hit(const tracer *tr, ray r, int depth, hit *h, stats *st)
+{
+    ray_observer *o = tr->ctx.observer;
+    if (!ray_nearest(&tr->ctx, r, depth == 1 ? tr->cam.hither : 0, INFINITY, h, st)) {
+        h->t = INFINITY;
+        if (o && o->miss)
+            o->miss(o, tr->ctx.s->background);
+        return false;
     }
-    /* Eye rays start at the hither distance; secondary rays at their
-     * (already offset) origin. */
-    hit h;
-    *t_hit = INFINITY;
-    if (!intersect_query_nearest(&tr->shadow.query, s, r, depth == 1 ? tr->cam.hither : 0, INFINITY, &h, st)) {
-        if (node)
-            record_miss(node, s->background);
-        return s->background;
-    }
-    *t_hit = h.t;
     if (depth == 1)
         st->c[ST_EYE_HITS]++;
-    const material *m = &s->materials[s->prims[h.prim].material];
-    vec3 n, ns;
-    phong_facing(&h, r, &n, &ns);
-    /* while a tree is recorded, its node also lists the shadow rays */
-    const shadow_opts *shadow = &tr->shadow;
-    shadow_opts recording;
-    shadow_recorder rec = {node, s};
-    if (node) {
-        recording = tr->shadow;
-        recording.observe = record_shadow;
-        recording.observe_ctx = &rec;
-        shadow = &recording;
-    }
-    vec3 color = shadow_shade(s, &h, r, shadow, st);
-    bool entering = v3_dot(h.n, r.d) < 0;
-    if (node) {
-        node->hit = true;
-        node->prim = h.prim;
-        node->t = h.t;
-        node->p = h.p;
-        node->n = ns;
-        node->entering = entering;
-        node->local = color;
-    }
+    return true;
+}
+
+/* The local colour at h: Phong with a shadow ray per light (stage 04). */
+static vec3 local_color(const tracer *tr, ray r, const hit *h, stats *st)
+{
+    vec3 local = shadow_shade(&tr->ctx, h, r, &tr->shadow, st);
+    ray_observer *o = tr->ctx.observer;
+    if (o && o->hit)
+        o->hit(o, r, h, local);
+    return local;
+}
+
+static vec3 trace_ray(const tracer *tr, ray r, int depth, double weight, hit *h, stats *st);
+
+/* A reflected or transmitted ray of the given depth from the hit h: it
+ * leaves from h's point moved off the surface along `side` (the normal on
+ * the side it goes to), is traced with weight × factor, and what it sees
+ * comes back scaled by factor. */
+static vec3 spawn(const tracer *tr, ray_kind kind, const hit *h, vec3 side, vec3 dir, int depth, double weight,
+                  double factor, stats *st)
+{
+    ray r = {shadow_origin(h->p, side, tr->shadow.bias), dir};
+    st->c[kind == RAY_REFLECT ? ST_REFLECT_RAYS : ST_REFRACT_RAYS]++;
+    count_ray(st, depth);
+    ray_observer *o = tr->ctx.observer;
+    if (o && o->ray)
+        o->ray(o, kind, r, depth, factor, weight * factor);
+    hit far;
+    vec3 seen = trace_ray(tr, r, depth, weight * factor, &far, st);
+    /* an observer may scale it on the way back (stage 06: by distance) */
+    double extra = o && o->child ? o->child(o, seen, far.t) : 1;
+    return v3_scale(seen, factor * extra);
+}
+
+/* The slide's trace(p, d, step): the colour seen along r, a ray of the given
+ * depth and accumulated weight; *h is what it hit. */
+static vec3 trace_ray(const tracer *tr, ray r, int depth, double weight, hit *h, stats *st)
+{
+    if (!nearest_hit(tr, r, depth, h, st))
+        return tr->ctx.s->background;
+    vec3 color = local_color(tr, r, h, st);
 
     /* BEGIN SOLUTION 5.1: the recursion: spawn the reflected and transmitted rays */
     if (depth < tr->max_depth) {
+        const material *m = &tr->ctx.s->materials[tr->ctx.s->prims[h->prim].material];
+        vec3 n, ns;
+        phong_facing(h, r, &n, &ns);
         /* Snell's law first: at total internal reflection the transmitted
          * share joins the reflection. */
+        bool entering = v3_dot(h->n, r.d) < 0;
         vec3 t_dir = {0, 0, 0};
-        bool refracts = false;
-        if (m->t > 0)
-            refracts = optics_refract(r.d, ns, entering ? 1 / m->ior : m->ior, &t_dir);
+        bool refracts = m->t > 0 && optics_refract(r.d, ns, entering ? 1 / m->ior : m->ior, &t_dir);
         bool tir = m->t > 0 && !refracts;
         double reflect_factor = m->ks + (tir ? m->t : 0);
         bool reflects = tr->spd ? m->ks > 0 || m->t > 0 : reflect_factor > 0;
-        if (node)
-            node->tir = tir;
 
-        if (reflects && weight * reflect_factor >= tr->min_weight) {
-            ray rr = {shadow_origin(h.p, n, tr->shadow.bias), optics_reflect(r.d, ns)};
-            st->c[ST_REFLECT_RAYS]++;
-            trace_node *c = new_child(node, 0, NODE_REFLECT, reflect_factor);
-            double t_child;
-            vec3 seen = trace_at(tr, rr, depth + 1, weight * reflect_factor, c, &t_child, st);
-            double att = attenuation(tr, t_child);
-            if (c)
-                c->distance_attenuation = att;
-            color = v3_add(color, v3_scale(seen, reflect_factor * att));
-        }
-        if (refracts && weight * m->t >= tr->min_weight) {
-            /* the transmitted ray leaves from the far side of the surface */
-            ray rt = {shadow_origin(h.p, v3_neg(n), tr->shadow.bias), t_dir};
-            st->c[ST_REFRACT_RAYS]++;
-            trace_node *c = new_child(node, 1, NODE_TRANSMIT, m->t);
-            double t_child;
-            vec3 seen = trace_at(tr, rt, depth + 1, weight * m->t, c, &t_child, st);
-            double att = attenuation(tr, t_child);
-            if (c)
-                c->distance_attenuation = att;
-            color = v3_add(color, v3_scale(seen, m->t * att));
-        }
+        if (reflects && weight * reflect_factor >= tr->min_weight)
+            color = v3_add(color, spawn(tr, RAY_REFLECT, h, n, optics_reflect(r.d, ns), depth + 1, weight,
+                                        reflect_factor, st));
+        /* the transmitted ray leaves from the far side of the surface */
+        if (refracts && weight * m->t >= tr->min_weight)
+            color = v3_add(color, spawn(tr, RAY_TRANSMIT, h, v3_neg(n), t_dir, depth + 1, weight, m->t, st));
     }
     /* END SOLUTION */
-    if (node)
-        node->value = color;
     return color;
 }
 
-vec3 trace(const tracer *tr, ray r, int depth, double weight, trace_node *node, stats *st)
+vec3 trace(const tracer *tr, ray r, int depth, double weight, stats *st)
 {
-    double t_hit;
-    if (node && depth == 1) {
-        node->kind = NODE_EYE;
-        node->factor = 1;
-    }
-    return trace_at(tr, r, depth, weight, node, &t_hit, st);
-}
-
-void trace_node_free(trace_node *node)
-{
-    if (!node)
-        return;
-    trace_node_free(node->child[0]);
-    trace_node_free(node->child[1]);
-    free(node->shadow);
-    free(node);
+    count_ray(st, depth);
+    if (depth == 1)
+        st->c[ST_EYE_RAYS]++;
+    ray_observer *o = tr->ctx.observer;
+    if (o && o->ray)
+        o->ray(o, RAY_EYE, r, depth, 1, weight);
+    hit h;
+    return trace_ray(tr, r, depth, weight, &h, st);
 }
 
 vec3 recursive_sample(const void *ctx, double px, double py, rng *r, stats *st)
 {
     (void)r;
     const tracer *tr = ctx;
-    ray eye = camera_ray(&tr->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    return trace(tr, eye, 1, 1.0, NULL, st);
+    return trace(tr, camera_ray(&tr->cam, px, py), 1, 1.0, st);
 }
 
 int recursive_add_options(cli_option *table, int n, recursive_cli *c)
@@ -204,7 +138,7 @@ int recursive_add_options(cli_option *table, int n, recursive_cli *c)
 
 int recursive_apply_options(tracer *tr, const scene *s, const cli_common *opt, const recursive_cli *c)
 {
-    *tr = (tracer){.s = s};
+    *tr = (tracer){.ctx = {.s = s}};
     shadow_apply_options(&tr->shadow, s, c->bias, c->transparent_shadows);
     tr->max_depth = opt->max_depth;
     tr->min_weight = c->min_weight;

@@ -26,11 +26,15 @@
  * comes from the geometric normal.  New rays leave from the hit point moved
  * `shadow.bias` along the normal, to the side they go.
  *
- *   trace(tr, r, depth, weight, node, st)
- *        the colour seen along r, a ray of the given depth and accumulated
- *        weight.  When `node` is not NULL the ray tree is recorded in it
- *        (trace_node below; stage 06 prints it); free it with
- *        trace_node_free.  Counts rays_by_depth, eye_hits (depth 1),
+ * Every ray, eye, shadow, reflected or transmitted, asks the scene through
+ * the tracer's one tracing context `ctx` (common/query.h), and every ray is
+ * told to ctx.observer when there is one: that is how stage 06 records a
+ * pixel's ray tree and attenuates by distance without a line of it here.
+ *
+ *   trace(tr, r, depth, weight, st)
+ *        the colour seen along r, a ray of the given depth (an eye ray: 1)
+ *        and accumulated weight, the root of its ray tree.  Counts every
+ *        ray in rays_by_depth, eye_rays and eye_hits (depth 1),
  *        reflect_rays and refract_rays (spawned), and the shadow rays.
  *   recursive_sample(ctx, px, py, r, st)   the stage's render_sample_fn
  *   recursive_add_options / recursive_apply_options
@@ -49,51 +53,15 @@
 #include "scene.h"
 
 typedef struct {
-    const scene *s;
+    trace_ctx ctx;       /* the scene, how rays find surfaces, who watches */
     camera cam;
-    shadow_opts shadow;  /* also carries the scene_query every ray asks */
+    shadow_opts shadow;
     int max_depth;       /* the eye ray is depth 1 */
     double min_weight;   /* rays of smaller accumulated weight are not traced */
     bool spd;            /* Haines' SPD procedure (see above) */
-    /* Distance attenuation 1/(a + b d + c d²) of what a secondary ray brings
-     * back from a hit at distance d (off unless `attenuate`; stage 06). */
-    bool attenuate;
-    double atten_a, atten_b, atten_c;
 } tracer;
 
-typedef enum { NODE_EYE, NODE_REFLECT, NODE_TRANSMIT } trace_node_kind;
-
-/* A shadow ray from a node's hit point: the light, where it left, and the
- * share of the light that got through (0 blocked, 1 lit, between: filtered). */
-typedef struct {
-    int light;
-    vec3 from;
-    double passed;
-} trace_shadow;
-
-/* One ray of a ray tree, as trace() saw it. */
-typedef struct trace_node {
-    trace_node_kind kind;
-    int depth;
-    ray r;
-    bool hit;            /* false: the ray left the scene */
-    int prim;            /* what it hit (when hit) */
-    double t;            /* distance to the hit (the ray is unit length) */
-    vec3 p, n;           /* the hit point and the shading normal facing the ray */
-    bool entering;       /* a transmitting hit: the ray enters the object */
-    bool tir;            /* total internal reflection happened here */
-    vec3 local;          /* local colour (Phong with shadows), or the background on a miss */
-    double factor;       /* the material's weight toward the parent: 1 (eye), Ks (+T at TIR), T */
-    double distance_attenuation; /* 1/(a + b t + c t²) toward the parent, 1 when off */
-    double weight;       /* accumulated weight from the eye: product of factors */
-    vec3 value;          /* local + the children's factor × attenuation × value */
-    struct trace_node *child[2]; /* [0] reflection (left), [1] transmission (right) */
-    int nshadow;         /* the shadow rays of the local colour, in light order */
-    trace_shadow *shadow;
-} trace_node;
-
-vec3 trace(const tracer *tr, ray r, int depth, double weight, trace_node *node, stats *st);
-void trace_node_free(trace_node *node);
+vec3 trace(const tracer *tr, ray r, int depth, double weight, stats *st);
 vec3 recursive_sample(const void *ctx, double px, double py, rng *r, stats *st);
 
 typedef struct {

@@ -3,11 +3,11 @@
  * Teaches:   every pixel is the root of a binary tree of rays; its value is
  *            local + Σ factor × attenuation × child, and trees grow
  *            exponentially with depth until the weight cut-off prunes them
- * Slides:    "The Ray Tree", "When to Stop", "Distance Attenuation"
- * Builds on: 05_recursive (trace, trace_node, recursive_sample),
- *            01_ray_casting (camera_ray)
- * New:       tree_record(), tree_node_sum(), tree_count(), tree_sample(),
- *            tree_print_stats(), tree_dump.c
+ * Slides:    "Ray-Tracing Tree", "Ray Tree", "Ray Trees", "Ray-Tracing Tree Example"
+ * Builds on: 05_recursive (trace's ray_observer events, recursive_sample, optics_refract),
+ *            03_phong (phong_facing)
+ * New:       trace_node, tree_record(), tree_attenuation, tree_node_sum(), tree_count(),
+ *            tree_sample(), tree_print_stats(), tree_dump.c
  */
 #include "tree.h"
 
@@ -18,18 +18,143 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "03_phong/phong.h"
+#include "05_recursive/optics.h"
 #include "atomic.h"
+
+/* ---------------------------------------------------------------- recording */
+
+/* 1/(a + b d + c d²) for what a ray brings back from a hit d away. */
+static double attenuation_child(ray_observer *o, vec3 value, double t)
+{
+    (void)value;
+    const tree_attenuation *at = (const tree_attenuation *)o;
+    if (!isfinite(t))
+        return 1; /* a miss comes from no distance */
+    return 1 / (at->a + at->b * t + at->c * t * t);
+}
+
+void tree_attenuate(tracer *tr, tree_attenuation *at, double a, double b, double c)
+{
+    *at = (tree_attenuation){.base = {.child = attenuation_child}, .a = a, .b = b, .c = c};
+    tr->ctx.observer = &at->base;
+}
+
+const tree_attenuation *tree_attenuation_of(const tracer *tr)
+{
+    const ray_observer *o = tr->ctx.observer;
+    return o && o->child == attenuation_child ? (const tree_attenuation *)o : NULL;
+}
+
+/* The recorder: a cursor at the ray being traced.  trace() tells it of
+ * every ray depth first, so a new ray is a child of the cursor's, and a
+ * ray's end moves the cursor back up to its parent. */
+typedef struct {
+    ray_observer base;
+    ray_observer *next;  /* the observer the tracer had (attenuation), or NULL */
+    const scene *s;
+    trace_node *root, *at;
+    bool out_of_memory;
+} recorder;
+
+static void on_ray(ray_observer *o, ray_kind kind, ray r, int depth, double factor, double weight)
+{
+    recorder *rec = (recorder *)o;
+    trace_node *n = rec->out_of_memory ? NULL : calloc(1, sizeof *n);
+    if (!n) {
+        rec->out_of_memory = true; /* the tree is dropped; the image is unchanged */
+        return;
+    }
+    *n = (trace_node){.kind = kind, .depth = depth, .r = r, .factor = factor, .weight = weight,
+                      .distance_attenuation = 1, .parent = rec->at};
+    if (rec->at)
+        rec->at->child[kind == RAY_TRANSMIT ? 1 : 0] = n;
+    else
+        rec->root = n;
+    rec->at = n;
+}
+
+static void on_miss(ray_observer *o, vec3 background)
+{
+    recorder *rec = (recorder *)o;
+    if (rec->out_of_memory)
+        return;
+    rec->at->hit = false;
+    rec->at->local = rec->at->value = background;
+}
+
+static void on_hit(ray_observer *o, ray r, const hit *h, vec3 local)
+{
+    recorder *rec = (recorder *)o;
+    if (rec->out_of_memory)
+        return;
+    trace_node *n = rec->at;
+    vec3 facing, ns;
+    phong_facing(h, r, &facing, &ns);
+    const material *m = &rec->s->materials[rec->s->prims[h->prim].material];
+    n->hit = true;
+    n->prim = h->prim;
+    n->t = h->t;
+    n->p = h->p;
+    n->n = ns;
+    n->entering = v3_dot(h->n, r.d) < 0;
+    n->local = n->value = local;
+    /* total internal reflection: Snell's law finds no way out (optics.c) */
+    vec3 unused;
+    n->tir = m->t > 0 && !optics_refract(r.d, ns, n->entering ? 1 / m->ior : m->ior, &unused);
+}
+
+static void on_shadow(ray_observer *o, int light, vec3 from, vec3 passed)
+{
+    recorder *rec = (recorder *)o;
+    if (rec->out_of_memory)
+        return;
+    trace_node *n = rec->at;
+    trace_shadow *grown = realloc(n->shadow, (size_t)(n->nshadow + 1) * sizeof *grown);
+    if (!grown) {
+        rec->out_of_memory = true;
+        return;
+    }
+    n->shadow = grown;
+    n->shadow[n->nshadow++] = (trace_shadow){light, from, passed};
+}
+
+static double on_child(ray_observer *o, vec3 value, double t)
+{
+    recorder *rec = (recorder *)o;
+    double extra = rec->next && rec->next->child ? rec->next->child(rec->next, value, t) : 1;
+    if (!rec->out_of_memory) {
+        rec->at->value = value;
+        rec->at->distance_attenuation = extra;
+        rec->at = rec->at->parent;
+    }
+    return extra;
+}
 
 trace_node *tree_record(const tracer *tr, double px, double py, stats *st)
 {
-    /* calloc: trace() fills only what it saw, e.g. no t on a miss. */
-    trace_node *root = calloc(1, sizeof *root);
-    if (!root)
+    recorder rec = {.base = {on_ray, on_miss, on_hit, on_shadow, on_child}, .next = tr->ctx.observer,
+                    .s = tr->ctx.s};
+    tracer watched = *tr;
+    watched.ctx.observer = &rec.base;
+    /* the very function that renders the pixel */
+    vec3 value = recursive_sample(&watched, px, py, NULL, st);
+    if (rec.out_of_memory) {
+        trace_node_free(rec.root);
         return NULL;
-    ray eye = camera_ray(&tr->cam, px, py);
-    st->c[ST_EYE_RAYS]++;
-    trace(tr, eye, 1, 1.0, root, st);
-    return root;
+    }
+    rec.root->value = value;
+    return rec.root;
+}
+
+void trace_node_free(trace_node *node)
+{
+    if (!node)
+        return;
+    trace_node_free(node->child[0]);
+    trace_node_free(node->child[1]);
+    free(node->shadow);
+    free(node);
 }
 
 vec3 tree_node_sum(const trace_node *node)
@@ -149,7 +274,7 @@ int tree_add_options(cli_option *table, int n, tree_cli *c)
                               "file name prefix of the tree dumps (default tree)", NULL, 0, 0};
     table[n++] = (cli_option){"tree-stats", OPT_FLAG, &c->stats, NULL,
                               "print rays by depth and the distribution of tree sizes (stdout)", NULL, 0, 0};
-    table[n++] = (cli_option){"distance-attenuation", OPT_STRING, &c->attenuation, "A,B,C",
+    table[n++] = (cli_option){"distance-attenuation", OPT_STRING, &c->attenuate, "A,B,C",
                               "scale what a secondary ray brings back from distance d by 1/(A + B d + C d^2); "
                               "A > 0, B, C >= 0",
                               NULL, 0, 0};
@@ -214,21 +339,18 @@ int tree_apply_options(tree_cli *c, tracer *tr, int width, int height, const cha
             return 1;
         }
     }
-    if (c->attenuation) {
+    if (c->attenuate) {
         /* a > 0 keeps 1/(a + b d + c d²) finite at every d ≥ 0, and b, c ≥ 0
          * keep it from growing with distance. */
         double abc[3];
-        if (!parse_numbers(c->attenuation, abc, 3))
-            return usage(program, "distance-attenuation", c->attenuation, "expected three numbers A,B,C");
+        if (!parse_numbers(c->attenuate, abc, 3))
+            return usage(program, "distance-attenuation", c->attenuate, "expected three numbers A,B,C");
         if (abc[1] < 0 || abc[2] < 0 || abc[0] < 0)
-            return usage(program, "distance-attenuation", c->attenuation, "A, B and C must not be negative");
+            return usage(program, "distance-attenuation", c->attenuate, "A, B and C must not be negative");
         if (!(abc[0] > 0))
-            return usage(program, "distance-attenuation", c->attenuation,
+            return usage(program, "distance-attenuation", c->attenuate,
                          "A must be above 0, or a hit at distance 0 would divide by zero");
-        tr->attenuate = true;
-        tr->atten_a = abc[0];
-        tr->atten_b = abc[1];
-        tr->atten_c = abc[2];
+        tree_attenuate(tr, &c->attenuation, abc[0], abc[1], abc[2]);
     }
     return 0;
 }

@@ -77,7 +77,7 @@ int accelerated_main(int argc, char **argv, const cli_program *program, const cl
     }
     if (!opt.quiet)
         report(program->name, &a, it.items.n);
-    tr.shadow.query = accel_query(&a);
+    tr.ctx.query = accel_query(&a);
 
     /* --------------------------------------------------------------- Loop */
     render_result result;

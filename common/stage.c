@@ -122,3 +122,16 @@ int stage_fail(scene *s, const char *message)
     scene_free(s);
     return 1;
 }
+
+int stage_run(const cli_program *program, const cli_common *opt, render_sample_fn sample, const void *ctx, scene *s,
+              bool corners)
+{
+    render_result result;
+    int status = stage_render(opt, sample, ctx, s, corners, &result);
+    if (status == 0) {
+        status = stage_save(program, opt, s, &result);
+        render_result_free(&result);
+    }
+    scene_free(s);
+    return status;
+}

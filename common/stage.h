@@ -19,6 +19,9 @@
  *        writes the image (-o) and the statistics (--stats); prints one line
  *        (image written, time) unless --quiet.  Returns 0, or 1 after
  *        printing what failed.
+ *   stage_run(program, opt, sample, ctx, s, corners)
+ *        the rest of a simple stage's main(): stage_render, stage_save,
+ *        and scene_free(s); returns the exit status.
  *   stage_fail(s, message)
  *        for a scene a lesson cannot use: prints "path: message", frees s,
  *        returns 1.
@@ -38,6 +41,8 @@ int stage_save(const cli_program *program, const cli_common *opt, const scene *s
  * "\"accel\": {...}", see accel_info_json). */
 int stage_save_extra(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r,
                      const char *extra_json);
+int stage_run(const cli_program *program, const cli_common *opt, render_sample_fn sample, const void *ctx, scene *s,
+              bool corners);
 /* Prints "path: message", frees the scene and returns 1 (bad input). */
 int stage_fail(scene *s, const char *message);
 

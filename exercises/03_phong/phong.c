@@ -43,6 +43,12 @@ vec3 phong_light(const material *m, vec3 ns, vec3 v, vec3 l, vec3 light_color)
     return v3_mul(light_color, v3_add(diffuse, v3(specular, specular, specular)));
 }
 
+bool phong_light_dir(const scene *s, int i, vec3 p, vec3 n, vec3 *l)
+{
+    /* TODO 3.3: the direction to light i, and whether its light can arrive */
+    (void)s, (void)i, (void)p; *l = n; return true;
+}
+
 vec3 phong_shade(const scene *s, const hit *h, ray r)
 {
     const material *m = &s->materials[s->prims[h->prim].material];
@@ -50,8 +56,12 @@ vec3 phong_shade(const scene *s, const hit *h, ray r)
     phong_facing(h, r, &n, &ns);
     vec3 v = v3_neg(r.d);
     vec3 color = phong_ambient(s, m);
-    /* TODO 3.3: the sum over the lights */
-    color = v3_add(color, phong_light(m, ns, v, v, v3(1, 1, 1)));
+    /* the sum over the lights */
+    for (int i = 0; i < s->nlights; i++) {
+        vec3 l;
+        if (phong_light_dir(s, i, h->p, n, &l))
+            color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));
+    }
     return color;
 }
 

@@ -2,7 +2,7 @@
  *
  * Teaches:   a point is lit only if nothing lies between it and the light
  * Slides:    "The Shadow Ray", "Shadow Rays", "Summary" (shadows of transparent objects)
- * Builds on: 03_phong (phong_facing, phong_ambient, phong_light),
+ * Builds on: 03_phong (phong_facing, phong_ambient, phong_light_dir, phong_light),
  *            02_intersections (ray_nearest, ray_any),
  *            01_ray_casting (camera_eye_ray)
  * New:       shadow_origin(), shadow_transmittance(), shadow_shade(), shadow_sample()
@@ -53,14 +53,10 @@ vec3 shadow_shade(const trace_ctx *c, const hit *h, ray r, const shadow_opts *o,
     vec3 v = v3_neg(r.d);
     vec3 color = phong_ambient(s, m);
     for (int i = 0; i < s->nlights; i++) {
-        vec3 to_light = v3_sub(s->lights[i].pos, h->p);
-        double dist = v3_length(to_light);
-        if (!(dist > 0))
-            continue;
-        vec3 l = v3_scale(to_light, 1 / dist);
         /* A surface facing away from the light gets none of it, so it needs
          * no shadow ray either (the SPD procedure's rule, and the cheap one). */
-        if (v3_dot(n, l) <= 0)
+        vec3 l;
+        if (!phong_light_dir(s, i, h->p, n, &l))
             continue;
         /* TODO 4.1: light times what the shadow ray lets through */
         vec3 visible = v3(1, 1, 1); color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));

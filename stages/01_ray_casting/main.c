@@ -20,15 +20,6 @@ int main(int argc, char **argv)
     if (!camera_from_view(&s.view, s.view.xres, s.view.yres, &cs.cam))
         return stage_fail(&s, "the view is degenerate");
 
-    /* --------------------------------------------------------------- Loop */
-    render_result result;
-    int status = stage_render(&opt, cast_sample, &cs, &s, false, &result);
-
-    /* ------------------------------------------------------------ Cleanup */
-    if (status == 0) {
-        status = stage_save(&program, &opt, &s, &result);
-        render_result_free(&result);
-    }
-    scene_free(&s);
-    return status;
+    /* ------------------------------------------------- Loop and cleanup */
+    return stage_run(&program, &opt, cast_sample, &cs, &s, false);
 }

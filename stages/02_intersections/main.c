@@ -28,15 +28,6 @@ int main(int argc, char **argv)
         return stage_fail(&s, "the view is degenerate");
     intersect_prepare(&s);
 
-    /* --------------------------------------------------------------- Loop */
-    render_result result;
-    int status = stage_render(&opt, show_sample, &ss, &s, false, &result);
-
-    /* ------------------------------------------------------------ Cleanup */
-    if (status == 0) {
-        status = stage_save(&program, &opt, &s, &result);
-        render_result_free(&result);
-    }
-    scene_free(&s);
-    return status;
+    /* ------------------------------------------------- Loop and cleanup */
+    return stage_run(&program, &opt, show_sample, &ss, &s, false);
 }

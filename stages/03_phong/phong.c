@@ -50,6 +50,20 @@ vec3 phong_light(const material *m, vec3 ns, vec3 v, vec3 l, vec3 light_color)
     return v3_mul(light_color, v3_add(diffuse, v3(specular, specular, specular)));
 }
 
+bool phong_light_dir(const scene *s, int i, vec3 p, vec3 n, vec3 *l)
+{
+    /* BEGIN SOLUTION 3.3: the direction to light i, and whether its light can arrive */
+    vec3 to_light = v3_sub(s->lights[i].pos, p);
+    double dist = v3_length(to_light);
+    if (!(dist > 0))
+        return false; /* a light on the surface lights nothing in a direction */
+    *l = v3_scale(to_light, 1 / dist);
+    /* A light below the geometric surface cannot reach the point, even
+     * where an interpolated normal leans toward it. */
+    return v3_dot(n, *l) > 0;
+    /* END SOLUTION, stub: (void)s, (void)i, (void)p; *l = n; return true; */
+}
+
 vec3 phong_shade(const scene *s, const hit *h, ray r)
 {
     const material *m = &s->materials[s->prims[h->prim].material];
@@ -57,20 +71,12 @@ vec3 phong_shade(const scene *s, const hit *h, ray r)
     phong_facing(h, r, &n, &ns);
     vec3 v = v3_neg(r.d);
     vec3 color = phong_ambient(s, m);
-    /* BEGIN SOLUTION 3.3: the sum over the lights */
+    /* the sum over the lights */
     for (int i = 0; i < s->nlights; i++) {
-        vec3 to_light = v3_sub(s->lights[i].pos, h->p);
-        double dist = v3_length(to_light);
-        if (!(dist > 0))
-            continue; /* a light on the surface lights nothing in a direction */
-        vec3 l = v3_scale(to_light, 1 / dist);
-        /* A light below the geometric surface cannot reach the point, even
-         * where an interpolated normal leans toward it. */
-        if (v3_dot(n, l) <= 0)
-            continue;
-        color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));
+        vec3 l;
+        if (phong_light_dir(s, i, h->p, n, &l))
+            color = v3_add(color, phong_light(m, ns, v, l, scene_light_color(s, i)));
     }
-    /* END SOLUTION, stub: color = v3_add(color, phong_light(m, ns, v, v, v3(1, 1, 1))); */
     return color;
 }
 

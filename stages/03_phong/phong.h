@@ -14,6 +14,11 @@
  *        one light's diffuse + specular at a point with unit shading normal
  *        ns, unit direction v toward the viewer, unit direction l toward the
  *        light; zero when the light is behind the surface.
+ *   phong_light_dir(s, i, p, n, l)
+ *        the unit direction l from p to light i; false (l unset) when no
+ *        light can arrive: the light is at p, or below the geometric
+ *        surface (n · l ≤ 0, n from phong_facing), where an interpolated
+ *        normal might still lean toward it
  *   phong_shade(s, h, r)           ambient + every light, no shadows
  *   phong_sample(ctx, px, py, r, st)
  *        the stage's render_sample_fn (ctx: const phong_scene *)
@@ -34,6 +39,7 @@ typedef struct {
 void phong_facing(const hit *h, ray r, vec3 *n, vec3 *ns);
 vec3 phong_ambient(const scene *s, const material *m);
 vec3 phong_light(const material *m, vec3 ns, vec3 v, vec3 l, vec3 light_color);
+bool phong_light_dir(const scene *s, int i, vec3 p, vec3 n, vec3 *l);
 vec3 phong_shade(const scene *s, const hit *h, ray r);
 vec3 phong_sample(const void *ctx, double px, double py, rng *r, stats *st);
 

@@ -104,35 +104,6 @@ aabb accel_pad(aabb b, aabb scale)
     return (aabb){v3_sub(b.lo, pad), v3_add(b.hi, pad)};
 }
 
-bool aabb_clip(aabb b, vec3 o, vec3 inv_d, double *t0, double *t1)
-{
-    const double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
-    const double oc[3] = {o.x, o.y, o.z}, inv[3] = {inv_d.x, inv_d.y, inv_d.z};
-    double a = *t0, z = *t1;
-    for (int k = 0; k < 3; k++) {
-        if (isinf(inv[k])) {
-            /* Parallel to this slab: inside it everywhere or nowhere (and
-             * (lo − o) · inf would be NaN when o lies on the plane). */
-            if (oc[k] < lo[k] || oc[k] > hi[k])
-                return false;
-            continue;
-        }
-        double tn = (lo[k] - oc[k]) * inv[k], tf = (hi[k] - oc[k]) * inv[k];
-        if (tn > tf) {
-            double x = tn;
-            tn = tf;
-            tf = x;
-        }
-        a = tn > a ? tn : a;
-        z = tf < z ? tf : z;
-        if (a > z)
-            return false;
-    }
-    *t0 = a;
-    *t1 = z;
-    return true;
-}
-
 /* ---------------------------------------------------------------- none */
 
 static void *none_build(const accel_items *items, const void *params, accel_info *info)

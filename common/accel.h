@@ -227,13 +227,7 @@ aabb aabb_union(aabb a, aabb b);
 aabb aabb_empty(void);
 bool aabb_is_empty(aabb b);
 double aabb_area(aabb b); /* surface area; 0 for an empty box */
-
-/* Slab test (Kay & Kajiya) with the ray's precomputed inverse direction:
- * the parameter interval where the ray is inside b, clipped to
- * [*t0, *t1]; false when it is empty.  inv_d components may be ±inf (a
- * direction component of 0); 0 · inf cannot arise because a box coordinate
- * minus the origin is multiplied only when it is nonzero, see accel.c. */
-bool aabb_clip(aabb b, vec3 o, vec3 inv_d, double *t0, double *t1);
+/* Where a ray meets a box (the slab test) is a lesson: 08_grid/slab.h. */
 
 int accel_build(const accel_method *m, const accel_items *items, accel *out);
 scene_query accel_query(const accel *a);

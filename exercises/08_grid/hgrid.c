@@ -309,7 +309,7 @@ static void walk_init(walk *k, const hgrid *h, const accel_items *items, ray r, 
     k->h = h;
     k->items = items;
     k->r = r;
-    k->inv_d = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z); /* ±inf for a zero component: aabb_clip expects it */
+    k->inv_d = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z); /* ±inf for a zero component: slab_clip expects it */
     k->t_min = t_min;
     k->st = st;
     mailbox_init(&k->mb);

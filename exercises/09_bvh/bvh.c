@@ -33,6 +33,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "08_grid/slab.h"
+
 /* ---------------------------------------------------------------- the tree */
 
 /* One node: four children's boxes, lane k being child k, laid out so that
@@ -361,7 +363,7 @@ static inline int slab_hits(const node4 *nd, const ray4 *q, f4 t_far, f4 *t_ente
     (void)t_far, *t_enter = q->t_min; return 15;
 }
 
-/* The same in double through accel.h's aabb_clip, for rays beyond the float
+/* The same in double through 08_grid's slab_clip, for rays beyond the float
  * test's range (t_min < 0, |o| or 1/|d| above FLOAT_LIMIT); rare, so plain. */
 static int slab_hits_exact(const node4 *nd, const ray4 *q, double t_far, float t_enter[4])
 {
@@ -371,7 +373,7 @@ static int slab_hits_exact(const node4 *nd, const ray4 *q, double t_far, float t
             continue;
         aabb box = {v3(nd->b[0][k], nd->b[2][k], nd->b[4][k]), v3(nd->b[1][k], nd->b[3][k], nd->b[5][k])};
         double t0 = q->t_min_d, t1 = t_far;
-        if (aabb_clip(box, q->o, q->inv_d, &t0, &t1)) {
+        if (slab_clip(box, q->o, q->inv_d, &t0, &t1)) {
             mask |= 1 << k;
             t_enter[k] = bvh_float_down(t0);
         }

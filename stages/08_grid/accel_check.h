@@ -37,6 +37,7 @@
 
 #include "02_intersections/intersect.h"
 #include "07_surfaces/surfaces.h"
+#include "08_grid/slab.h"
 #include "accel.h"
 #include "rng.h"
 
@@ -262,7 +263,7 @@ static inline bool check_box_test(const void *ctx, int item, ray r, double t_min
     const check_boxes *bs = ctx;
     st->c[ST_ISECT_TESTS]++;
     double t0 = -INFINITY, t1 = INFINITY;
-    if (!aabb_clip(bs->solid[item], r.o, v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z), &t0, &t1))
+    if (!slab_clip(bs->solid[item], r.o, v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z), &t0, &t1))
         return false;
     double t = t0 > t_min ? t0 : t1;
     if (!(t > t_min && t < t_max))

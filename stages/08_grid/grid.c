@@ -5,7 +5,7 @@
  *            (3D-DDA), and may stop in the first cell that holds its
  *            nearest hit; a mailbox tests an item once per ray
  * Slides:    "Uniform Grids", "3D-DDA"
- * Builds on: common/accel.h (accel_try, aabb_clip), 07_surfaces
+ * Builds on: common/accel.h (accel_try), slab.c (slab_clip), 07_surfaces
  *            (surfaces_items_make makes the items)
  * New:       grid_resolution(), grid_bin(), grid_dda_start(),
  *            grid_dda_next(), grid_walk(), grid_method
@@ -27,6 +27,8 @@
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
+
+#include "08_grid/slab.h"
 
 /* OPT_CHOICE writes an int: the rule is written through (int *). */
 _Static_assert(sizeof(grid_res_rule) == sizeof(int), "grid_res_rule must be int-sized for --grid-res");
@@ -252,7 +254,7 @@ bool grid_dda_start(grid_dda *w, const grid_frame *f, ray r, vec3 inv_d, double 
     if (aabb_is_empty(f->box))
         return false;
     double t0 = t_min, t1 = t_max;
-    if (!aabb_clip(f->box, r.o, inv_d, &t0, &t1))
+    if (!slab_clip(f->box, r.o, inv_d, &t0, &t1))
         return false;
     const double o[3] = {r.o.x, r.o.y, r.o.z}, d[3] = {r.d.x, r.d.y, r.d.z};
     const double inv[3] = {inv_d.x, inv_d.y, inv_d.z};
@@ -388,7 +390,7 @@ static void *grid_build(const accel_items *items, const void *params, accel_info
 
 static vec3 inverse(vec3 d)
 {
-    return v3(1 / d.x, 1 / d.y, 1 / d.z); /* ±inf for a zero component: aabb_clip expects it */
+    return v3(1 / d.x, 1 / d.y, 1 / d.z); /* ±inf for a zero component: slab_clip expects it */
 }
 
 /* The nearest hit: walk the cells front to back, testing each item once. */

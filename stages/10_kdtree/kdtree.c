@@ -8,7 +8,7 @@
  *            only from t_split on, and stops at the first leaf whose stretch
  *            of the ray holds its best hit
  * Slides:    "kd-Trees", "Surface Area Heuristic", "kd-Tree Traversal"
- * Builds on: common/accel.h (items, the tie rule, aabb_clip), 08_grid (mailbox)
+ * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (mailbox)
  * New:       kdtree_method, kdtree_sah_cost()
  *
  * Build: Wald & Havran 2006, section 4's O(N log² N) algorithm: at every
@@ -33,6 +33,7 @@
 #include <string.h>
 
 #include "08_grid/grid.h" /* mailbox */
+#include "08_grid/slab.h"
 
 kdtree_params kdtree_default_params(void)
 {
@@ -396,7 +397,7 @@ static bool kd_start(const kdtree *kd, ray r, double o[3], double inv[3], double
 {
     o[0] = r.o.x, o[1] = r.o.y, o[2] = r.o.z;
     inv[0] = 1 / r.d.x, inv[1] = 1 / r.d.y, inv[2] = 1 / r.d.z;
-    return kd->nrefs > 0 && aabb_clip(kd->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
+    return kd->nrefs > 0 && slab_clip(kd->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
 }
 
 static bool kd_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,

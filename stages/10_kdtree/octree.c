@@ -5,7 +5,7 @@
  *            touches; a ray crosses at most four of the eight children, in
  *            the order of the t's where it meets the three mid-planes
  * Slides:    "Octrees", "kd-Tree Traversal"
- * Builds on: common/accel.h (items, the tie rule, aabb_clip), 08_grid (mailbox)
+ * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (mailbox)
  * New:       octree_method
  *
  * Build: Glassner 1984 (a node is cut when it holds more than max_items,
@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "08_grid/grid.h" /* mailbox */
+#include "08_grid/slab.h"
 
 octree_params octree_default_params(void)
 {
@@ -301,7 +302,7 @@ static bool oct_start(const octree *oc, ray r, double o[3], double inv[3], doubl
 {
     o[0] = r.o.x, o[1] = r.o.y, o[2] = r.o.z;
     inv[0] = 1 / r.d.x, inv[1] = 1 / r.d.y, inv[2] = 1 / r.d.z;
-    return oc->nrefs > 0 && aabb_clip(oc->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
+    return oc->nrefs > 0 && slab_clip(oc->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
 }
 
 static bool oct_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,

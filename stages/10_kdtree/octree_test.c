@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "08_grid/accel_check.h"
+#include "08_grid/slab.h"
 #include "10_kdtree/octree.h"
 #include "testing.h"
 
@@ -43,7 +44,7 @@ static bool box_test(const void *ctx, int item, ray r, double t_min, double t_ma
         b->log[b->nlog++] = item;
     double t0 = t_min, t1 = t_max;
     vec3 inv = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z);
-    if (!b->solid || !aabb_clip(b->box[item], r.o, inv, &t0, &t1) || !(t0 > t_min))
+    if (!b->solid || !slab_clip(b->box[item], r.o, inv, &t0, &t1) || !(t0 > t_min))
         return false;
     ah->h.t = t0;
     ah->h.prim = item;

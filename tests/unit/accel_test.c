@@ -1,6 +1,6 @@
 /* accel_test.c · what every acceleration structure relies on (common/accel.h):
- * boxes and the slab test, the padding, the tie rule of accel_try, the
- * linear search, and the --accel option's choice. */
+ * boxes, the padding, the tie rule of accel_try, the linear search, and the
+ * --accel option's choice.  The slab test is a lesson: 08_grid/slab_test.c. */
 #include <criterion/criterion.h>
 #include <criterion/redirect.h>
 #include <math.h>
@@ -16,8 +16,6 @@ static aabb box(double x0, double y0, double z0, double x1, double y1, double z1
     return (aabb){v3(x0, y0, z0), v3(x1, y1, z1)};
 }
 
-static vec3 inverse(vec3 d) { return v3(1 / d.x, 1 / d.y, 1 / d.z); }
-
 Test(accel, union_area_and_the_empty_box)
 {
     aabb e = aabb_empty();
@@ -29,52 +27,6 @@ Test(accel, union_area_and_the_empty_box)
     cr_assert(u.lo.x == -1 && u.lo.y == 0 && u.lo.z == 0 && u.hi.x == 1 && u.hi.y == 4 && u.hi.z == 3);
     aabb same = aabb_union(e, a);
     cr_assert(memcmp(&same, &a, sizeof a) == 0, "the empty box is the union's identity");
-}
-
-Test(accel, slab_test_known_answers)
-{
-    aabb b = box(1, -1, -1, 3, 1, 1);
-    /* along +x from the origin: enters at x = 1, leaves at x = 3 */
-    double t0 = 0, t1 = INFINITY;
-    cr_assert(aabb_clip(b, v3(0, 0, 0), inverse(v3(1, 0, 0)), &t0, &t1));
-    cr_assert(t0 == 1 && t1 == 3, "[%g, %g]", t0, t1);
-    /* the same along a direction of length 2: t halves */
-    t0 = 0, t1 = INFINITY;
-    cr_assert(aabb_clip(b, v3(0, 0, 0), inverse(v3(2, 0, 0)), &t0, &t1));
-    cr_assert(t0 == 0.5 && t1 == 1.5);
-    /* clipped by the interval given */
-    t0 = 2, t1 = 2.5;
-    cr_assert(aabb_clip(b, v3(0, 0, 0), inverse(v3(1, 0, 0)), &t0, &t1));
-    cr_assert(t0 == 2 && t1 == 2.5);
-    /* the box wholly behind t1: missed */
-    t0 = 0, t1 = 0.5;
-    cr_assert_not(aabb_clip(b, v3(0, 0, 0), inverse(v3(1, 0, 0)), &t0, &t1));
-    /* pointing away */
-    t0 = 0, t1 = INFINITY;
-    cr_assert_not(aabb_clip(b, v3(0, 0, 0), inverse(v3(-1, 0, 0)), &t0, &t1));
-    /* a diagonal ray that passes beside the box's corner */
-    t0 = 0, t1 = INFINITY;
-    cr_assert_not(aabb_clip(b, v3(0, 2.5, 0), inverse(v3(1, -0.2, 0)), &t0, &t1)); /* y = 2.3 .. 1.9 over x 1..3 */
-}
-
-Test(accel, slab_test_with_zero_direction_components)
-{
-    aabb b = box(1, -1, -1, 3, 1, 1);
-    double t0, t1;
-    /* d = (1, 0, 0): inverse (1, inf, inf); inside the y and z slabs */
-    t0 = 0, t1 = INFINITY;
-    cr_assert(aabb_clip(b, v3(0, 0.5, -0.5), inverse(v3(1, 0, 0)), &t0, &t1));
-    cr_assert(t0 == 1 && t1 == 3);
-    /* outside the y slab and parallel to it: never inside */
-    t0 = 0, t1 = INFINITY;
-    cr_assert_not(aabb_clip(b, v3(0, 1.5, 0), inverse(v3(1, 0, 0)), &t0, &t1));
-    /* lying in the plane y = 1 (a face): planes are closed, so inside */
-    t0 = 0, t1 = INFINITY;
-    cr_assert(aabb_clip(b, v3(0, 1, 0), inverse(v3(1, 0, 0)), &t0, &t1), "a ray along a face meets the box");
-    /* -0 as well as +0 */
-    t0 = 0, t1 = INFINITY;
-    cr_assert(aabb_clip(b, v3(0, 1, 0), inverse(v3(1, -0.0, 0)), &t0, &t1));
-    cr_assert(t0 == 1 && t1 == 3, "[%g, %g]", t0, t1);
 }
 
 Test(accel, padding_is_relative_to_the_largest_coordinate)

@@ -1,7 +1,8 @@
 /* Stage 01 · Ray casting: the camera
  *
  * Teaches:   one ray from the eye through each pixel of a window in front of it
- * Slides:    "Ray Casting", "Camera model"
+ * Slides:    "Ray Casting: Basic Principles", "Math for Ray Casting", "Ray Generation",
+ *            "Algorithm" (see the README for where the code departs from it)
  * Builds on: nothing (common/vec3.h, common/scene.h)
  * New:       camera_from_view(), camera_ray(), camera_eye_ray()
  */

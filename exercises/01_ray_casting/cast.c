@@ -1,7 +1,7 @@
 /* Stage 01 · Ray casting: the nearest object
  *
  * Teaches:   for each pixel, the nearest of all intersections decides what is seen
- * Slides:    "Ray Casting"
+ * Slides:    "Ray Tracing Algorithm: First Step", "Basic Ray-Tracing" (the nearest surface is the visible one)
  * Builds on: camera.c, sphere.c
  * New:       cast_nearest_sphere(), cast_sample()
  */

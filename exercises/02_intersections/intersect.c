@@ -4,8 +4,8 @@
  *            surface's details are computed only for that one; a shadow ray
  *            may stop at the first hit; patches interpolate their vertex
  *            normals with the hit's barycentric coordinates
- * Slides:    "Computing Intersections", "Ray Casting" (the nearest hit),
- *            "Barycentric Coordinates" (normal interpolation)
+ * Slides:    "Computing Intersections", "Basic Ray-Tracing" (the nearest hit),
+ *            "Barycentric coordinates" (normal interpolation)
  * Builds on: 01_ray_casting (sphere.c), plane.c, triangle.c, polygon.c, cone.c
  * New:       intersect_prepare(), intersect_nearest(), intersect_any()
  */

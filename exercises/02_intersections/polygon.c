@@ -2,9 +2,9 @@
  *
  * Teaches:   a point of the polygon's plane is inside when a ray from it
  *            crosses the outline an odd number of times, counted in 2D
- * Slides:    "Computing Intersections", "Ray-Polygon Intersection",
- *            "Point in Polygon"; E. Haines, "Point in Polygon Strategies",
- *            Graphics Gems IV (1994): the crossings test
+ * Slides:    "Computing Intersections", "Ray Tracing a Polygon"
+ * Sources:   not in the lecture: the crossings test of E. Haines, Point in
+ *            Polygon Strategies, Graphics Gems IV (1994)
  * Builds on: plane.c (plane_intersect)
  * New:       polygon_prepare(), polygon_intersect()
  */

@@ -2,8 +2,8 @@
  *
  * Teaches:   hit the triangle's plane, then ask whether the point is inside
  *            by its barycentric coordinates, solved in 2D
- * Slides:    "Computing Intersections", "Ray-Triangle Intersection",
- *            "Barycentric Coordinates"
+ * Slides:    "Computing Intersections", "Intersection Ray - Triangle",
+ *            "Barycentric coordinates"
  * Builds on: plane.c (the ray–plane equation, written out here)
  * New:       triangle_intersect(), triangle_barycentric()
  */

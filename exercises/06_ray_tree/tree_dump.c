@@ -3,7 +3,7 @@
  * Teaches:   what one node of a ray tree knows, and how a binary tree is
  *            drawn so that left (reflection) and right (transmission) stay
  *            apart
- * Slides:    "The Ray Tree"
+ * Slides:    "Ray-Tracing Tree", "Ray-Tracing Tree Example"
  * Builds on: 06_ray_tree/tree.c (trace_node, tree_record)
  * New:       tree_write_text(), tree_write_dot(), tree_write_json(),
  *            tree_dump(), tree_dump_pixel()

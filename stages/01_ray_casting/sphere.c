@@ -1,7 +1,7 @@
 /* Stage 01 · Ray casting: the sphere
  *
  * Teaches:   a ray meets a sphere where a quadratic in t has a root
- * Slides:    "Ray-Sphere Intersection"
+ * Slides:    "Ray Casting a Sphere", "Sphere" (the quadratic as printed there is wrong: see the README)
  * Builds on: nothing (common/vec3.h)
  * New:       sphere_intersect(), sphere_normal()
  */

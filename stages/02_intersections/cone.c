@@ -3,8 +3,8 @@
  * Teaches:   in the cone's own frame the wall is a quadric, x² + y² = r(h)²;
  *            its quadratic gives the infinite cone, the axial coordinate
  *            trims it to the piece between base and apex
- * Slides:    "Computing Intersections", "Ray-Cylinder Intersection",
- *            "Ray-Cone Intersection"
+ * Slides:    "Computing Intersections", "Quadrics" (cones and cylinders are quadrics;
+ *            their walls cut at base and apex are not in the lecture)
  * Builds on: nothing (common/vec3.h); the quadratic as in 01's sphere.c
  * New:       cone_intersect(), cone_normal()
  */

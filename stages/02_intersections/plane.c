@@ -1,7 +1,7 @@
 /* Stage 02 · Intersections: the plane
  *
  * Teaches:   a ray meets a plane where one linear equation in t holds
- * Slides:    "Computing Intersections", "Ray-Plane Intersection"
+ * Slides:    "Computing Intersections", "Planes"
  * Builds on: nothing (common/vec3.h)
  * New:       plane_intersect()
  */

@@ -1,7 +1,8 @@
 /* Stage 03 · Phong illumination
  *
  * Teaches:   local illumination: ambient + diffuse (Lambert) + specular (Phong)
- * Slides:    "Phong Illumination Model"
+ * Slides:    "Ray-Tracing & Illumination Models", "Diffuse Surfaces" (the lecture
+ *            names Phong's model; its terms are not in the lecture)
  * Builds on: 01_ray_casting (camera_ray), 02_intersections (intersect_nearest)
  * New:       phong_facing(), phong_ambient(), phong_light(), phong_shade(), phong_sample()
  */

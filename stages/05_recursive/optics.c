@@ -1,7 +1,9 @@
 /* Stage 05 · Recursive ray tracing: reflection and refraction directions
  *
  * Teaches:   the mirror direction, and Snell's law n1 sin θi = n2 sin θt
- * Slides:    "Reflection", "Refraction", "Total Internal Reflection"
+ * Slides:    "Reflection and Transmission", "Ray-Tracing & Transparent Surfaces"
+ *            (Snell's law in vector form and total internal reflection are
+ *            not in the lecture)
  * Builds on: nothing (common/vec3.h)
  * New:       optics_reflect(), optics_refract()
  */

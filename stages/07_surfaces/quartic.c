@@ -5,7 +5,8 @@
  *            safeguarded Newton finds every root as precisely as the
  *            coefficients allow, where Ferrari's formulas lose digits (or
  *            whole roots) to cancellation
- * Slides:    "Ray-Torus Intersection"
+ * Slides:    "History of Intersection Algorithms" (tori; solving the quartic is
+ *            not in the lecture)
  * Builds on: nothing
  * New:       quartic_solve(), quartic_solve_ferrari()
  */

@@ -4,8 +4,8 @@
  *            the ray is inside it; its nearest hit is the first end of a
  *            span beyond t_min, entering or leaving; a sphere's span lies
  *            between the two roots of stage 01's quadratic
- * Slides:    "Computing Intersections" (Roth, "Ray Casting for Modeling
- *            Solids", 1982)
+ * Slides:    "Ray Casting Quadrics" (primitives are solids)
+ * Sources:   not in the lecture: Roth, Ray Casting for Modeling Solids, 1982
  * Builds on: 01_ray_casting (sphere.c: the quadratic, sphere_normal),
  *            quadric.c, polyhedron.c, torus.c, csg.c
  * New:       solid_spans(), solid_nearest()

@@ -508,6 +508,52 @@ Test(recursive, the_child_event_scales_what_a_ray_brings_back)
     assert_vec3_eq(trace(&tr, DOWN, 1, 1, &st), v3(0.05, 0.1, 0.15));
 }
 
+/* A scene_query that answers as stage 02's search does and counts the
+ * questions: every ray must ask through the tracer's context. */
+typedef struct {
+    const scene *s;
+    int nearest, any;
+} counting_query;
+
+static bool count_nearest(const void *ctx, ray r, double t_min, double t_max, hit *h, stats *st)
+{
+    counting_query *q = (counting_query *)ctx;
+    q->nearest++;
+    return intersect_nearest(q->s, r, t_min, t_max, h, st);
+}
+
+static bool count_any(const void *ctx, ray r, double t_min, double t_max, stats *st)
+{
+    counting_query *q = (counting_query *)ctx;
+    q->any++;
+    return intersect_any(q->s, r, t_min, t_max, st);
+}
+
+Test(recursive, every_ray_asks_through_the_tracing_context)
+{
+    /* The fan of the observer test over a mirror, a glass sphere and a
+     * light: with opaque shadows every eye, reflected and transmitted ray
+     * asks `nearest` once and every shadow ray asks `any` once; nothing
+     * goes around the context to the linear search. */
+    s.background = v3(0.3, 0.5, 0.7);
+    s.ambient = 0.1;
+    add_square(-8, 3, true, add_material(v3(0.8, 0.8, 0.8), 0.8, 0.2, 0, 1));
+    add_sphere(v3(-1, 0, -5), 1, add_material(v3(0.9, 0.9, 0.9), 0.1, 0.8, 0, 1));
+    add_sphere(v3(1.2, 0, -4), 0.8, add_material(v3(1, 1, 1), 0.05, 0.1, 0.85, 1.5));
+    light l = {.pos = {3, 5, 2}, .color = {1, 1, 1}, .has_color = true};
+    scene_add_light(&s, l);
+    intersect_prepare(&s);
+    counting_query q = {.s = &s};
+    tr.ctx.query = (scene_query){.nearest = count_nearest, .any = count_any, .ctx = &q};
+    for (int j = 0; j < 8; j++)
+        for (int i = 0; i < 8; i++)
+            trace(&tr, make_ray(v3(0, 0, 0), v3_normalize(v3((i - 3.5) / 4, (j - 3.5) / 8, -1))), 1, 1, &st);
+    cr_assert_eq((uint64_t)q.nearest, rays_total());
+    cr_assert_eq((uint64_t)q.any, st.c[ST_SHADOW_RAYS]);
+    cr_assert_gt(st.c[ST_REFRACT_RAYS], 0, "the fan must meet the glass");
+    cr_assert_gt(st.c[ST_SHADOW_RAYS], 0);
+}
+
 /* ------------------------------------------------------------- options */
 
 Test(recursive, spd_option_fixes_depth_weight_and_shadows)

@@ -754,20 +754,16 @@ static bool parse_box(parser *P, token kw)
 }
 
 /* A polyhedron must be a solid: some point lies in all of its half-spaces,
- * and the part they enclose is finite.  scene_bounds decides both, from the
- * polyhedron's vertices (see add_polyhedron in scene.c), here for a view of
- * the scene that holds this one primitive. */
+ * and the part they enclose is finite.  Its vertices decide both
+ * (scene_halfspace_box, scene.c). */
 static bool check_polyhedron(parser *P, primitive *p)
 {
-    scene one = *P->s; /* shares the arrays; scene_bounds only reads them */
-    one.prims = p;
-    one.nprims = 1;
-    vec3 lo, hi;
-    scene_bounds(&one, &lo, &hi);
-    if (lo.x > hi.x)
+    vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    bool bounded = scene_halfspace_box(P->s->planes + p->u.polyhedron.first, p->u.polyhedron.count, &lo, &hi);
+    if (bounded && lo.x > hi.x)
         return fail(P, p->line, "polyhedron is empty: no point lies in all of its %d half-spaces",
                     p->u.polyhedron.count);
-    if (!v3_is_finite(lo) || !v3_is_finite(hi))
+    if (!bounded || !v3_is_finite(lo) || !v3_is_finite(hi))
         return fail(P, p->line, "polyhedron is unbounded: its half-spaces do not enclose a finite solid");
     vec3 far = v3_max(v3_neg(lo), hi);
     if (!(far.x <= NFF_MAX_ABS && far.y <= NFF_MAX_ABS && far.z <= NFF_MAX_ABS))

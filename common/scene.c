@@ -162,13 +162,7 @@ int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen
     return 0;
 }
 
-/* Widens [*lo, *hi] to hold the ball of radius r around c. */
-static void add_ball(vec3 *lo, vec3 *hi, vec3 c, double r)
-{
-    vec3 e = v3(r, r, r);
-    *lo = v3_min(*lo, v3_sub(c, e));
-    *hi = v3_max(*hi, v3_add(c, e));
-}
+/* ---------------------------------------------------------------- the vertices of a polyhedron */
 
 /* Relative tolerances of the polyhedron's vertex search.  Two planes whose
  * normals have a sine below PARALLEL_SINE make no edge (they meet 1e9 sizes
@@ -210,10 +204,8 @@ static bool clip_line(const halfspace *h, int n, int i, int j, vec3 p0, vec3 u, 
     return true;
 }
 
-/* Widens [*lo, *hi] to hold the vertices of the convex polyhedron, the
- * intersection of the half-spaces n·p <= d of h[0..n-1] (normals of any
- * length); an empty polyhedron has none.  Returns false when the
- * polyhedron is unbounded (or may be: its normals do not span R³).
+/* The vertices of a convex polyhedron (scene.h): the reader needs them to
+ * refuse a polyhedron that is no solid, so they are found here.
  *
  * Rather than solve every triple of planes for a point and test that against
  * every half-space (O(n⁴)), this clips the line where each pair of planes
@@ -223,7 +215,7 @@ static bool clip_line(const halfspace *h, int n, int i, int j, vec3 p0, vec3 u, 
  * its edges has no end (the ray along which the simplex method finds an
  * unbounded linear programme); when they span a plane, every edge line runs
  * to infinity; when they span a line, there are no edges. */
-static bool add_polyhedron(vec3 *lo, vec3 *hi, const halfspace *h, int n)
+bool scene_halfspace_box(const halfspace *h, int n, vec3 *lo, vec3 *hi)
 {
     bool any_edge_line = false;
     for (int i = 0; i < n; i++)
@@ -243,109 +235,40 @@ static bool add_polyhedron(vec3 *lo, vec3 *hi, const halfspace *h, int n)
                 continue;
             if (isinf(t_lo) || isinf(t_hi))
                 return false;
-            add_ball(lo, hi, v3_add(p0, v3_scale(u, t_lo)), 0);
-            add_ball(lo, hi, v3_add(p0, v3_scale(u, t_hi)), 0);
+            scene_box_add_ball(lo, hi, v3_add(p0, v3_scale(u, t_lo)), 0);
+            scene_box_add_ball(lo, hi, v3_add(p0, v3_scale(u, t_hi)), 0);
         }
     return any_edge_line;
 }
 
-/* Widens [*lo, *hi] to hold the points verts[first .. first+count-1]. */
-static void add_points(vec3 *lo, vec3 *hi, const vec3 *verts, int first, int count)
+/* ---------------------------------------------------------------- bounds: each kind's lesson */
+
+static scene_bounds_fn kind_bounds[PRIM_KIND_COUNT];
+
+void scene_set_kind_bounds(prim_kind k, scene_bounds_fn fn)
 {
-    for (int k = 0; k < count; k++)
-        add_ball(lo, hi, verts[first + k], 0);
+    assert(k >= 0 && k < PRIM_KIND_COUNT);
+    kind_bounds[k] = fn;
 }
 
-/* Stage 07's kinds are bounded as scene.h describes them; a polyhedron that
- * is unbounded (the reader refuses those) makes the whole box infinite, and
- * a CSG node adds nothing of its own: its operands are primitives too. */
-/* Widens [*lo, *hi] to hold primitive p. */
-static void add_prim(const scene *s, const primitive *p, vec3 *lo, vec3 *hi)
+void scene_prim_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
 {
-    switch (p->kind) {
-    case PRIM_SPHERE:
-        add_ball(lo, hi, p->u.sphere.center, p->u.sphere.radius);
-        break;
-    case PRIM_CONE:
-        /* Each end disc lies inside the ball of its radius around its
-         * centre, and the cone is the convex hull of its two discs. */
-        add_ball(lo, hi, p->u.cone.base, p->u.cone.base_r);
-        add_ball(lo, hi, p->u.cone.apex, p->u.cone.apex_r);
-        break;
-    case PRIM_POLYGON:
-    case PRIM_PATCH:
-    case PRIM_MESH: /* a glTF triangle: a patch of three vertices */
-        add_points(lo, hi, s->verts, p->u.poly.first, p->u.poly.count);
-        break;
-    case PRIM_QUADRIC:
-        /* The surface is clipped to its box (it may fill less of it). */
-        *lo = v3_min(*lo, p->u.quadric.lo);
-        *hi = v3_max(*hi, p->u.quadric.hi);
-        break;
-    case PRIM_POLYHEDRON:
-        if (!add_polyhedron(lo, hi, s->planes + p->u.polyhedron.first, p->u.polyhedron.count)) {
-            *lo = v3(-INFINITY, -INFINITY, -INFINITY);
-            *hi = v3(INFINITY, INFINITY, INFINITY);
-        }
-        break;
-    case PRIM_TORUS:
-        /* Every point is within R + r of the centre (a box tight along
-         * the axis would be smaller; this one needs no case for it). */
-        add_ball(lo, hi, p->u.torus.center, p->u.torus.R + p->u.torus.r);
-        break;
-    case PRIM_BLOB:
-        /* The field is zero outside every ball, and the threshold > 0. */
-        for (int k = 0; k < p->u.blob.count; k++) {
-            const blob_ball *b = &s->balls[p->u.blob.first + k];
-            add_ball(lo, hi, b->center, b->radius);
-        }
-        break;
-    case PRIM_BEZIER:
-        /* A Bézier patch lies in the convex hull of its control points. */
-        add_points(lo, hi, s->verts, p->u.bezier.first, 16);
-        break;
-    case PRIM_CSG:
-        /* Its operands are primitives of the scene too (in_csg). */
-        break;
-    default:
-        assert(!"unknown primitive kind");
-    }
+    const primitive *p = &s->prims[index];
+    assert(kind_bounds[p->kind] && "no lesson linked into this program bounds this kind");
+    *lo = v3(INFINITY, INFINITY, INFINITY);
+    *hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    kind_bounds[p->kind](s, index, lo, hi);
 }
 
 void scene_bounds(const scene *s, vec3 *lo, vec3 *hi)
 {
     *lo = v3(INFINITY, INFINITY, INFINITY);
     *hi = v3(-INFINITY, -INFINITY, -INFINITY);
-    for (int i = 0; i < s->nprims; i++)
-        add_prim(s, &s->prims[i], lo, hi);
-}
-
-void scene_prim_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
-{
-    const primitive *p = &s->prims[index];
-    *lo = v3(INFINITY, INFINITY, INFINITY);
-    *hi = v3(-INFINITY, -INFINITY, -INFINITY);
-    if (p->kind != PRIM_CSG) {
-        add_prim(s, p, lo, hi);
-        return;
-    }
-    /* A union lies in both operands' boxes together, an intersection in
-     * their overlap, a difference in its left operand's box. */
-    vec3 llo, lhi, rlo, rhi;
-    scene_prim_bounds(s, p->u.csg.left, &llo, &lhi);
-    scene_prim_bounds(s, p->u.csg.right, &rlo, &rhi);
-    switch (p->u.csg.op) {
-    case CSG_UNION:
-        *lo = v3_min(llo, rlo);
-        *hi = v3_max(lhi, rhi);
-        break;
-    case CSG_INTERSECTION:
-        *lo = v3_max(llo, rlo);
-        *hi = v3_min(lhi, rhi);
-        break;
-    case CSG_DIFFERENCE:
-        *lo = llo;
-        *hi = lhi;
-        break;
+    for (int i = 0; i < s->nprims; i++) {
+        const primitive *p = &s->prims[i];
+        if (p->kind == PRIM_CSG)
+            continue; /* its operands are primitives of the scene too (in_csg) */
+        assert(kind_bounds[p->kind] && "no lesson linked into this program bounds this kind");
+        kind_bounds[p->kind](s, i, lo, hi);
     }
 }

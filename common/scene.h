@@ -166,12 +166,57 @@ int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen
 const char *prim_kind_name(prim_kind k);
 const char *prim_kind_stage(prim_kind k);
 
-/* The bounding box of everything in the scene (empty scene: lo > hi). */
+/* ---------------------------------------------------------------- bounds
+ *
+ * What box holds a primitive is taught by the lesson of its kind (the slide
+ * "Bounding Volumes"): stage 02's bounds.c for the kinds of plain NFF, stage
+ * 07's surface lessons for the rest (quadric_bounds, torus_bounds, ...).
+ * Each such lesson tells the scene model how to bound its kinds when a
+ * program links it (SCENE_KIND_BOUNDS), so the box of a whole scene can be
+ * asked here, by stage 04's shadow bias as by stage 07's acceleration
+ * items, for whatever kinds the stage at hand teaches; a kind without
+ * bounds is a program error (stage_load refuses kinds a stage does not
+ * teach).
+ *
+ *   scene_bounds_fn        widens [*lo, *hi] to hold primitive `index` of s:
+ *                          an infinite box when it is unbounded, nothing
+ *                          when it can never be hit
+ *   scene_set_kind_bounds(k, fn)   the bounds of kind k are fn's
+ *   SCENE_KIND_BOUNDS(k, fn)       in a lesson file: calls
+ *                          scene_set_kind_bounds(k, fn) when the program
+ *                          starts, before main (a constructor)
+ *   scene_bounds(s, lo, hi)        the box of everything in the scene (empty
+ *                          scene: lo > hi); a CSG node adds nothing of its
+ *                          own, its operands being primitives too
+ *   scene_prim_bounds(s, i, lo, hi)   the box of primitive i alone (empty:
+ *                          lo > hi)
+ *   scene_box_add_ball(lo, hi, c, r)  widens [*lo, *hi] to hold the ball of
+ *                          radius r around c (r = 0: the point c)
+ *   scene_halfspace_box(h, n, lo, hi)
+ *        widens [*lo, *hi] to hold the vertices of the intersection of the
+ *        half-spaces h[0 .. n-1] (n·p <= d, normals of any length): nothing
+ *        when it is empty; false when it is unbounded (or may be: the
+ *        normals do not span R³), the box then holding what it found.  The
+ *        reader refuses a polyhedron that is empty or unbounded (it must be a
+ *        solid, whatever stage reads the file) by this, and stage 07's
+ *        polyhedron_bounds is its box.
+ */
+typedef void (*scene_bounds_fn)(const scene *s, int index, vec3 *lo, vec3 *hi);
+void scene_set_kind_bounds(prim_kind k, scene_bounds_fn fn);
+#define SCENE_KIND_BOUNDS(k, fn)                                                                          \
+    __attribute__((constructor)) static void scene_kind_bounds_##fn##_##k(void)                           \
+    {                                                                                                      \
+        scene_set_kind_bounds(k, fn);                                                                      \
+    }
 void scene_bounds(const scene *s, vec3 *lo, vec3 *hi);
-/* The bounding box of primitive `index` alone; a CSG node's from its
- * operands (union: both, intersection: their overlap, difference: the left
- * one).  An unbounded polyhedron gives an infinite box, one never hit an
- * empty box (lo > hi). */
 void scene_prim_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
+bool scene_halfspace_box(const halfspace *h, int n, vec3 *lo, vec3 *hi);
+
+static inline void scene_box_add_ball(vec3 *lo, vec3 *hi, vec3 c, double r)
+{
+    vec3 e = v3(r, r, r);
+    *lo = v3_min(*lo, v3_sub(c, e));
+    *hi = v3_max(*hi, v3_add(c, e));
+}
 
 #endif

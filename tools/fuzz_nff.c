@@ -70,6 +70,12 @@ static void check_prim(const scene *s, const primitive *p)
         CHECK(p->u.polyhedron.first + p->u.polyhedron.count <= s->nplanes);
         for (int k = p->u.polyhedron.first; k < p->u.polyhedron.first + p->u.polyhedron.count; k++)
             CHECK(fabs(v3_length(s->planes[k].n) - 1) < 1e-9 && fabs(s->planes[k].d) <= 1e30);
+        {
+            /* a solid: some vertex, none at infinity */
+            vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+            CHECK(scene_halfspace_box(s->planes + p->u.polyhedron.first, p->u.polyhedron.count, &lo, &hi));
+            CHECK(lo.x <= hi.x && v3_is_finite(lo) && v3_is_finite(hi));
+        }
         break;
     case PRIM_TORUS:
         CHECK(v3_is_finite(p->u.torus.center) && fabs(v3_length(p->u.torus.axis) - 1) < 1e-9);
@@ -127,9 +133,6 @@ static void check_accepted(const scene *s)
     for (int i = 0; i < s->nprims; i++)
         check_prim(s, &s->prims[i]);
     check_csg_operands(s);
-    vec3 lo, hi;
-    scene_bounds(s, &lo, &hi);
-    CHECK(s->nprims == 0 || (v3_is_finite(lo) && v3_is_finite(hi)));
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);

@@ -53,16 +53,22 @@
  *        moved toward the centre of the parameter square (by 1e-6 first,
  *        then farther); for a patch with no normal anywhere (all control
  *        points on a line) +z.
+ *   bezier_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the Bézier primitive `index` of s: its
+ *        16 control points
  */
 #ifndef RT_BEZIER_H
 #define RT_BEZIER_H
 
 #include <stdbool.h>
 
+#include "scene.h"
 #include "vec3.h"
 
 bool bezier_intersect(const vec3 P[16], ray r, double t_min, double t_max, double *t, double *u, double *v);
 vec3 bezier_point(const vec3 P[16], double u, double v);
 vec3 bezier_normal(const vec3 P[16], double u, double v);
+
+void bezier_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

@@ -457,3 +457,21 @@ Test(bezier, agrees_with_a_dense_tessellation)
     }
     cr_assert_geq(compared, 50, "only %d of 60 rays compared", compared);
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+Test(bezier, bounds_are_the_box_of_the_control_points)
+{
+    /* control point k = (k % 4, k / 4, k), after one vertex of another
+     * primitive: the patch lies in their hull */
+    scene s;
+    scene_init(&s);
+    cr_assert_geq(scene_add_vertex(&s, v3(-9, -9, -9), v3(0, 0, 0)), 0);
+    for (int k = 0; k < 16; k++)
+        cr_assert_geq(scene_add_vertex(&s, v3(k % 4, k / 4, k), v3(0, 0, 0)), 0);
+    cr_assert_geq(scene_add_prim(&s, (primitive){.kind = PRIM_BEZIER, .u.bezier = {1}}), 0);
+    vec3 lo, hi;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    assert_box_eq(lo, hi, v3(0, 0, 0), v3(3, 3, 15));
+    scene_free(&s);
+}

@@ -7,12 +7,15 @@
  * Slides:    "Computing Intersections" (CSG by span lists: Roth, "Ray
  *            Casting for Modeling Solids", 1982)
  * Builds on: solid.h (span lists)
- * New:       csg_is_inside(), csg_combine()
+ * New:       csg_is_inside(), csg_combine(), csg_bounds()
  */
 #include "csg.h"
 
 #include <assert.h>
 #include <math.h>
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_CSG, csg_bounds)
 
 bool csg_is_inside(csg_op op, bool in_a, bool in_b)
 {
@@ -59,4 +62,30 @@ bool csg_combine(csg_op op, const span_list *a, const span_list *b, span_list *o
     span_end start = {0, {0, 0, 0}, -1}; /* the entry of the span being built */
     /* TODO 7.5: the merge walk over both lists' boundaries */
     *out = *a; return out->count > 0;
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+void csg_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    vec3 llo, lhi, rlo, rhi, a, z;
+    scene_prim_bounds(s, p->u.csg.left, &llo, &lhi);
+    scene_prim_bounds(s, p->u.csg.right, &rlo, &rhi);
+    switch (p->u.csg.op) {
+    case CSG_UNION:
+        a = v3_min(llo, rlo);
+        z = v3_max(lhi, rhi);
+        break;
+    case CSG_INTERSECTION:
+        a = v3_max(llo, rlo);
+        z = v3_min(lhi, rhi);
+        break;
+    default: /* CSG_DIFFERENCE: what is taken away adds nothing */
+        a = llo;
+        z = lhi;
+        break;
+    }
+    *lo = v3_min(*lo, a);
+    *hi = v3_max(*hi, z);
 }

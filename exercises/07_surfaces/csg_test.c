@@ -316,3 +316,49 @@ Test(csg, combine_leaves_its_operands_alone)
     for (int i = 0; i < out.count; i++)
         assert_span(&again, i, out.s[i].in.t, out.s[i].in.prim, out.s[i].out.t, out.s[i].out.prim);
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+/* Spheres A = (0 0 0) radius 1 and B = (bx 0 0) radius 2, prims 0 and 1,
+ * and the node `op` over them, prim 2. */
+static void csg_scene(scene *s, csg_op op, double bx)
+{
+    scene_init(s);
+    cr_assert_geq(scene_add_prim(s, (primitive){.kind = PRIM_SPHERE, .u.sphere = {{0, 0, 0}, 1}, .in_csg = true}), 0);
+    cr_assert_geq(scene_add_prim(s, (primitive){.kind = PRIM_SPHERE, .u.sphere = {{bx, 0, 0}, 2}, .in_csg = true}), 0);
+    cr_assert_geq(scene_add_prim(s, (primitive){.kind = PRIM_CSG, .u.csg = {op, 0, 1}}), 0);
+}
+
+Test(csg, bounds_follow_the_operation)
+{
+    scene s;
+    vec3 lo, hi;
+    /* A ∪ B: both boxes together */
+    csg_scene(&s, CSG_UNION, 1);
+    scene_prim_bounds(&s, 2, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -2, -2), v3(3, 2, 2));
+    scene_free(&s);
+    /* A ∩ B: their overlap */
+    csg_scene(&s, CSG_INTERSECTION, 1);
+    scene_prim_bounds(&s, 2, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -1, -1), v3(1, 1, 1));
+    scene_free(&s);
+    /* A − B: A's box, whatever is taken away */
+    csg_scene(&s, CSG_DIFFERENCE, 1);
+    scene_prim_bounds(&s, 2, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -1, -1), v3(1, 1, 1));
+    scene_free(&s);
+}
+
+Test(csg, an_intersection_of_solids_apart_is_empty_and_the_node_adds_nothing_to_the_scene)
+{
+    scene s;
+    vec3 lo, hi;
+    csg_scene(&s, CSG_INTERSECTION, 10);
+    scene_prim_bounds(&s, 2, &lo, &hi);
+    cr_assert(lo.x > hi.x, "the overlap of x 8 .. 1 is empty: %g .. %g", lo.x, hi.x);
+    /* the scene's box: its operands' (primitives of the scene too) */
+    scene_bounds(&s, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -2, -2), v3(12, 2, 2));
+    scene_free(&s);
+}

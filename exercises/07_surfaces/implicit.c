@@ -11,7 +11,7 @@
  *            objects", The Visual Computer 2, 1986)
  * Builds on: 01_ray_casting (sphere_intersect: each ball's bounding sphere)
  * New:       implicit_default_opts(), blob_field(), blob_lipschitz(),
- *            blob_intersect(), blob_normal()
+ *            blob_intersect(), blob_normal(), blob_bounds()
  */
 #include "implicit.h"
 
@@ -19,6 +19,9 @@
 #include <math.h>
 
 #include "01_ray_casting/sphere.h"
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_BLOB, blob_bounds)
 
 /* Balls crossed by one ray that are walked as separate stretches; a ray
  * crossing more walks one stretch from the first entry to the last exit
@@ -268,4 +271,17 @@ bool blob_intersect(const scene *s, const primitive *p, ray r, double t_min, dou
         i = j;
     }
     return false;
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+/* The field is zero outside every ball and the threshold is above zero, so
+ * the surface lies within the balls. */
+void blob_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    for (int k = 0; k < p->u.blob.count; k++) {
+        const blob_ball *b = &s->balls[p->u.blob.first + k];
+        scene_box_add_ball(lo, hi, b->center, b->radius);
+    }
 }

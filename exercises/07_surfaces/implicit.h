@@ -42,6 +42,9 @@
  *        (analytic gradient).  Where ∇f vanishes (the saddle of a neck that
  *        just touches the threshold) the direction from the strongest ball's
  *        centre; at a ball's centre (never on the surface) +z.
+ *   blob_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the blob primitive `index` of s: every
+ *        ball's centre ± its radius, whatever its strength
  */
 #ifndef RT_IMPLICIT_H
 #define RT_IMPLICIT_H
@@ -68,5 +71,7 @@ double blob_lipschitz(const scene *s, const primitive *p);
 bool blob_intersect(const scene *s, const primitive *p, ray r, double t_min, double t_max, const implicit_opts *o,
                     double *t);
 vec3 blob_normal(const scene *s, const primitive *p, vec3 q);
+
+void blob_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

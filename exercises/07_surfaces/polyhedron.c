@@ -8,11 +8,14 @@
  *            Ray–Convex Polyhedron Intersection", Graphics Gems II, 1991)
  * Builds on: nothing (common/vec3.h); where a ray meets one plane as in
  *            02_intersections' plane.c
- * New:       polyhedron_spans(), polyhedron_box()
+ * New:       polyhedron_spans(), polyhedron_box(), polyhedron_bounds()
  */
 #include "polyhedron.h"
 
 #include <math.h>
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_POLYHEDRON, polyhedron_bounds)
 
 bool polyhedron_spans(const halfspace *planes, int count, ray r, int prim, span_list *out)
 {
@@ -45,5 +48,18 @@ void polyhedron_box(vec3 lo, vec3 hi, halfspace planes[6])
         vec3 n = v3(axis == 0, axis == 1, axis == 2);
         planes[2 * axis] = (halfspace){v3_neg(n), -v3_axis(lo, axis)};
         planes[2 * axis + 1] = (halfspace){n, v3_axis(hi, axis)};
+    }
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+/* A convex polyhedron is the hull of its vertices, which the reader has
+ * already found once to check that it is a solid (scene_halfspace_box). */
+void polyhedron_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    if (!scene_halfspace_box(s->planes + p->u.polyhedron.first, p->u.polyhedron.count, lo, hi)) {
+        *lo = v3(-INFINITY, -INFINITY, -INFINITY);
+        *hi = v3(INFINITY, INFINITY, INFINITY);
     }
 }

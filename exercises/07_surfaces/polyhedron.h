@@ -20,6 +20,11 @@
  *        writes the six half-spaces of the axis-aligned box lo..hi to
  *        planes[0 .. 5] (−x, +x, −y, +y, −z, +z), the polyhedron that the
  *        slab method of bounding boxes intersects.
+ *   polyhedron_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the polyhedron primitive `index` of s:
+ *        the box of its vertices; nothing when it is empty, everything when
+ *        it is unbounded (the reader refuses both; a scene built by hand
+ *        may hold them)
  */
 #ifndef RT_POLYHEDRON_H
 #define RT_POLYHEDRON_H
@@ -32,5 +37,7 @@
 
 bool polyhedron_spans(const halfspace *planes, int count, ray r, int prim, span_list *out);
 void polyhedron_box(vec3 lo, vec3 hi, halfspace planes[6]);
+
+void polyhedron_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

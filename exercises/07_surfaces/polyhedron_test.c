@@ -242,3 +242,29 @@ Test(polyhedron, one_half_space_is_a_half_line)
     assert_vec3_eq(l.s[0].in.n, v3(0, 0, 1));
     cr_assert(isinf(l.s[0].out.t) && l.s[0].out.t > 0);
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+Test(polyhedron, bounds_are_the_box_of_its_vertices)
+{
+    /* the unit cube, normals of any length; then with x <= -1 as well
+     * (empty: no box), then without its top (unbounded: every point) */
+    static const halfspace cube[7] = {{{-2, 0, 0}, 0}, {{2, 0, 0}, 2}, {{0, -3, 0}, 0}, {{0, 3, 0}, 3},
+                                      {{0, 0, 4}, 4},  {{0, 0, -4}, 0}, {{1, 0, 0}, -1}};
+    scene s;
+    scene_init(&s);
+    for (int k = 0; k < 7; k++)
+        cr_assert_geq(scene_add_halfspace(&s, cube[k]), 0);
+    cr_assert_geq(scene_add_prim(&s, (primitive){.kind = PRIM_POLYHEDRON, .u.polyhedron = {0, 6}}), 0);
+    vec3 lo, hi;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    cr_assert(fabs(lo.x) + fabs(lo.y) + fabs(lo.z) <= 1e-15 && fabs(hi.x - 1) + fabs(hi.y - 1) + fabs(hi.z - 1) <= 1e-15,
+              "(%g %g %g) .. (%g %g %g)", lo.x, lo.y, lo.z, hi.x, hi.y, hi.z);
+    s.prims[0].u.polyhedron.count = 7;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    cr_assert(lo.x > hi.x && lo.y > hi.y && lo.z > hi.z);
+    s.prims[0].u.polyhedron.count = 5;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-INFINITY, -INFINITY, -INFINITY), v3(INFINITY, INFINITY, INFINITY));
+    scene_free(&s);
+}

@@ -25,6 +25,9 @@
  *   quadric_normal(coef, p)    ∇f(p) / |∇f(p)|, the outward unit normal at
  *                              a point p of the surface (the zero vector
  *                              where ∇f = 0: a cone's apex)
+ *   quadric_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the quadric primitive `index` of s: the
+ *        box that clips it (the surface may fill less of it)
  */
 #ifndef RT_QUADRIC_H
 #define RT_QUADRIC_H
@@ -32,11 +35,14 @@
 #include <stdbool.h>
 
 #include "07_surfaces/solid.h"
+#include "scene.h"
 #include "vec3.h"
 
 bool quadric_line_spans(const double coef[10], ray r, int prim, span_list *out);
 bool quadric_spans(const double coef[10], vec3 lo, vec3 hi, ray r, int prim, span_list *out);
 double quadric_value(const double coef[10], vec3 p);
 vec3 quadric_normal(const double coef[10], vec3 p);
+
+void quadric_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

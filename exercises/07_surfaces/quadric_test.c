@@ -429,3 +429,21 @@ Test(quadric, every_end_lies_on_the_surface_and_faces_out)
     }
     cr_assert_gt(ends, 120, "the fan should meet the surfaces often (%d ends)", ends);
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+Test(quadric, bounds_are_the_box_that_clips_it)
+{
+    /* the ellipsoid clipped to (-1 -2 -3) .. (4 5 6): the box, though the
+     * surface fills less of it */
+    scene s;
+    scene_init(&s);
+    primitive p = {.kind = PRIM_QUADRIC, .u.quadric = {.lo = {-1, -2, -3}, .hi = {4, 5, 6}}};
+    for (int k = 0; k < 10; k++)
+        p.u.quadric.coef[k] = ellipsoid[k];
+    cr_assert_geq(scene_add_prim(&s, p), 0);
+    vec3 lo, hi;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -2, -3), v3(4, 5, 6));
+    scene_free(&s);
+}

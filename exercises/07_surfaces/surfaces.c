@@ -14,10 +14,14 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "02_intersections/bounds.h"
 #include "02_intersections/intersect.h"
 #include "02_intersections/triangle.h"
 #include "07_surfaces/bezier.h"
 #include "07_surfaces/solid.h"
+
+/* A glTF triangle is bounded as a polygon (its three vertices, u.poly). */
+SCENE_KIND_BOUNDS(PRIM_MESH, bounds_polygon)
 
 /* One primitive's hit in (t_min, t_max).  Stage 02's kinds only report t
  * and a triangle's β, γ (*pending set): their surface details are worked out

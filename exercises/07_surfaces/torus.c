@@ -8,7 +8,7 @@
  *            size, and with a solver that isolates roots (quartic.c)
  * Slides:    "Ray-Torus Intersection"
  * Builds on: nothing (common/vec3.h, common/scene.h); quartic.c, solid.h
- * New:       torus_intersect(), torus_normal(), torus_spans()
+ * New:       torus_intersect(), torus_normal(), torus_spans(), torus_bounds()
  */
 #include "torus.h"
 
@@ -16,6 +16,9 @@
 #include <math.h>
 
 #include "quartic.h"
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_TORUS, torus_bounds)
 
 /* An orthonormal frame (u, v, w) with w the unit axis: Duff et al., "Building
  * an Orthonormal Basis, Revisited" (JCGT 2017): orthonormal to rounding for
@@ -121,4 +124,14 @@ bool torus_spans(const scene *s, const primitive *p, ray r, span_list *out)
         }
     }
     return out->count > 0;
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+/* Every point is within R + r of the centre (a box tight along the axis
+ * would be smaller; this one needs no case for it). */
+void torus_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    scene_box_add_ball(lo, hi, p->u.torus.center, p->u.torus.R + p->u.torus.r);
 }

@@ -35,6 +35,9 @@
  * just missing or just crossing, and either answer is within that distance.
  * Substituting o + t d directly, as textbooks do, loses the torus entirely
  * 1e4 away from the ray's origin (8000 sizes; torus_test.c).
+ *   torus_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the torus primitive `index` of s: the
+ *        centre ± (R + r), whatever the axis
  */
 #ifndef RT_TORUS_H
 #define RT_TORUS_H
@@ -48,5 +51,7 @@
 bool torus_intersect(vec3 center, vec3 axis, double R, double r, ray ray_, double t_min, double t_max, double *t);
 vec3 torus_normal(vec3 center, vec3 axis, double R, double r, vec3 p);
 bool torus_spans(const scene *s, const primitive *p, ray r, span_list *out);
+
+void torus_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

@@ -8,11 +8,15 @@
  *            tracing parametric patches", SIGGRAPH 1982; Martin et al.,
  *            "Practical ray tracing of trimmed NURBS surfaces", JGT 2000)
  * Builds on: nothing (common/vec3.h)
- * New:       bezier_point(), bezier_normal(), bezier_intersect()
+ * New:       bezier_point(), bezier_normal(), bezier_intersect(),
+ *            bezier_bounds()
  */
 #include "bezier.h"
 
 #include <math.h>
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_BEZIER, bezier_bounds)
 
 /* Subdivision stops at sub-patches 2^-10 of the patch on a side (20 halvings,
  * alternately in u and v).  Only a ray that grazes the patch (or passes
@@ -351,4 +355,14 @@ bool bezier_intersect(const vec3 P[16], ray r, double t_min, double t_max, doubl
     *u = ps.u;
     *v = ps.v;
     return true;
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+/* The patch lies in the convex hull of its control points. */
+void bezier_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    for (int k = 0; k < 16; k++)
+        scene_box_add_ball(lo, hi, s->verts[p->u.bezier.first + k], 0);
 }

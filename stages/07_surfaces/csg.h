@@ -22,6 +22,11 @@
  *        out->overflow when it drops farther ones, or when a or b had
  *        overflowed (the result beyond their last span is then unknown).
  *        Returns true when *out has a span.  A pure function of its inputs.
+ *   csg_bounds(s, index, lo, hi)
+ *        widens [*lo, *hi] to hold the CSG node `index` of s, from its
+ *        operands' boxes (scene_prim_bounds): a union lies in both
+ *        together, an intersection in their overlap (empty when they are
+ *        apart), a difference in its left operand's box
  */
 #ifndef RT_CSG_H
 #define RT_CSG_H
@@ -33,5 +38,7 @@
 
 bool csg_is_inside(csg_op op, bool in_a, bool in_b);
 bool csg_combine(csg_op op, const span_list *a, const span_list *b, span_list *out);
+
+void csg_bounds(const scene *s, int index, vec3 *lo, vec3 *hi);
 
 #endif

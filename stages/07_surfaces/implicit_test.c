@@ -369,3 +369,20 @@ Test(implicit, normal_where_the_gradient_vanishes)
     assert_vec3_eq(n, v3(1, 0, 0));
     scene_free(&s);
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+Test(implicit, bounds_are_the_balls_of_the_blob)
+{
+    /* balls (0 0 0) radius 1 and (3 0 0) radius 0.5, the second of
+     * negative strength: every ball counts */
+    scene s;
+    scene_init(&s);
+    cr_assert_geq(scene_add_ball(&s, (blob_ball){{0, 0, 0}, 1, 1}), 0);
+    cr_assert_geq(scene_add_ball(&s, (blob_ball){{3, 0, 0}, 0.5, -1}), 0);
+    cr_assert_geq(scene_add_prim(&s, (primitive){.kind = PRIM_BLOB, .u.blob = {0, 2, 0.5}}), 0);
+    vec3 lo, hi;
+    scene_prim_bounds(&s, 0, &lo, &hi);
+    assert_box_eq(lo, hi, v3(-1, -1, -1), v3(3.5, 1, 1));
+    scene_free(&s);
+}

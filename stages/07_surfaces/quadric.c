@@ -8,7 +8,7 @@
  * Builds on: 01_ray_casting (the sphere's quadratic, here for any quadric),
  *            polyhedron.c (the box), csg.c (clipping is an intersection)
  * New:       quadric_line_spans(), quadric_spans(), quadric_value(),
- *            quadric_normal()
+ *            quadric_normal(), quadric_bounds()
  */
 #include "quadric.h"
 
@@ -16,6 +16,9 @@
 
 #include "07_surfaces/csg.h"
 #include "07_surfaces/polyhedron.h"
+
+/* The scene model bounds this kind by this lesson (scene.h). */
+SCENE_KIND_BOUNDS(PRIM_QUADRIC, quadric_bounds)
 
 /* The slide's matrix form f(p) = pᵀ A p + bᵀ p + c of the ten coefficients.
  * A is symmetric, so a cross term is split evenly between its two entries:
@@ -161,4 +164,14 @@ bool quadric_spans(const double coef[10], vec3 lo, vec3 hi, ray r, int prim, spa
     if (!quadric_line_spans(coef, r, prim, &in_quadric))
         return false;
     return csg_combine(CSG_INTERSECTION, &in_quadric, &in_box, out);
+}
+
+/* ---------------------------------------------------------------- bounds */
+
+/* The box that clips the surface holds it (the surface may fill less of it). */
+void quadric_bounds(const scene *s, int index, vec3 *lo, vec3 *hi)
+{
+    const primitive *p = &s->prims[index];
+    *lo = v3_min(*lo, p->u.quadric.lo);
+    *hi = v3_max(*hi, p->u.quadric.hi);
 }

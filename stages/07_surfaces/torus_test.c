@@ -384,3 +384,21 @@ Test(torus, far_away_spans_and_oblique_rays_stay_on_the_surface)
         cr_assert(fabs(err) <= 1e-9, "θ step %d: %.3g off the surface", i, err);
     }
 }
+
+/* ---------------------------------------------------------------- bounds */
+
+Test(torus, bounds_are_the_centre_plus_or_minus_both_radii)
+{
+    /* centre (1 2 3), R 2, r 0.5: conservatively ± 2.5 on every axis,
+     * whatever the axis' direction */
+    scene s;
+    scene_init(&s);
+    cr_assert_geq(scene_add_prim(&s, (primitive){.kind = PRIM_TORUS, .u.torus = {{1, 2, 3}, {0, 0, 1}, 2, 0.5}}), 0);
+    cr_assert_geq(scene_add_prim(&s, (primitive){.kind = PRIM_TORUS, .u.torus = {{1, 2, 3}, {0.6, 0.8, 0}, 2, 0.5}}), 0);
+    vec3 lo, hi;
+    for (int i = 0; i < 2; i++) {
+        scene_prim_bounds(&s, i, &lo, &hi);
+        assert_box_eq(lo, hi, v3(-1.5, -0.5, 0.5), v3(3.5, 4.5, 5.5));
+    }
+    scene_free(&s);
+}

@@ -793,9 +793,8 @@ static void check_spd(const char *dir, const char *file)
                   "%s: %d spheres, %d cones, %d polygons, %d patches", path, kinds[0], kinds[1], kinds[2],
                   kinds[3]);
     }
-    vec3 lo, hi;
-    scene_bounds(&s, &lo, &hi);
-    cr_assert(lo.x <= hi.x && lo.y <= hi.y && lo.z <= hi.z && v3_is_finite(lo) && v3_is_finite(hi));
+    for (int i = 0; i < s.nverts; i++)
+        cr_assert(v3_is_finite(s.verts[i]), "%s: vertex %d", path, i);
     scene_free(&s);
 }
 
@@ -868,22 +867,6 @@ Test(scene, kind_names_and_stages)
     cr_assert_str_eq(prim_kind_stage(PRIM_CONE), "02_intersections");
     cr_assert_str_eq(prim_kind_stage(PRIM_POLYGON), "02_intersections");
     cr_assert_str_eq(prim_kind_stage(PRIM_PATCH), "02_intersections");
-}
-
-Test(scene, bounds_cover_every_kind)
-{
-    scene s;
-    vec3 lo, hi;
-    scene_init(&s);
-    scene_bounds(&s, &lo, &hi);
-    cr_assert(lo.x > hi.x && lo.y > hi.y && lo.z > hi.z, "an empty scene has an empty box");
-    scene_free(&s);
-
-    accept(VIEW "s 10 0 0 1\nc 0 0 0 2 0 5 0 0.5\np 3\n-7 0 0\n0 0 -9\n0 8 0\n", &s);
-    scene_bounds(&s, &lo, &hi);
-    assert_vec(lo, -7, -2, -9);
-    assert_vec(hi, 11, 8, 2);
-    scene_free(&s);
 }
 
 /* ------------------------------------------------------------ stage 07's surfaces: accepted */
@@ -1376,114 +1359,71 @@ Test(scene, add_halfspace_and_ball_grow_with_consecutive_indices)
     cr_assert(s.planes == NULL && s.balls == NULL && s.nplanes == 0 && s.nballs == 0);
 }
 
-/* The box of the scene `text` (VIEW prepended). */
-static void bounds_of(const char *text, vec3 *lo, vec3 *hi)
+/* The box of the vertices of the polyhedron `text` (VIEW prepended), as
+ * the reader finds them to check that it is a solid.  The bounds of every
+ * kind are the lessons': stages/02_intersections/bounds_test.c and stage
+ * 07's tests. */
+static void vertex_box_of(const char *text, vec3 *lo, vec3 *hi)
 {
     char buf[2048];
     snprintf(buf, sizeof buf, VIEW "%s", text);
     scene s;
     accept(buf, &s);
-    scene_bounds(&s, lo, hi);
+    cr_assert_eq(s.nprims, 1);
+    cr_assert_eq(s.prims[0].kind, PRIM_POLYHEDRON);
+    *lo = v3(INFINITY, INFINITY, INFINITY);
+    *hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    cr_assert(scene_halfspace_box(s.planes + s.prims[0].u.polyhedron.first, s.prims[0].u.polyhedron.count, lo, hi));
     scene_free(&s);
 }
 
-Test(scene, bounds_of_quadric_box_torus_blob)
+Test(scene, a_polyhedron_s_vertex_box)
 {
     vec3 lo, hi;
-    bounds_of("quadric 1 1 1 0 0 0 0 0 0 -1 -1 -2 -3 4 5 6\n", &lo, &hi);
+    vertex_box_of("box -1 -2 -3 4 5 6\n", &lo, &hi);
     assert_vec(lo, -1, -2, -3);
     assert_vec(hi, 4, 5, 6);
-    bounds_of("box -1 -2 -3 4 5 6\n", &lo, &hi);
-    assert_vec(lo, -1, -2, -3);
-    assert_vec(hi, 4, 5, 6);
-    /* conservatively centre ± (R + r), whatever the axis */
-    bounds_of("torus 1 2 3 0 0 1 2 0.5\n", &lo, &hi);
-    assert_vec(lo, -1.5, -0.5, 0.5);
-    assert_vec(hi, 3.5, 4.5, 5.5);
-    /* each ball's centre ± radius, negative ones too */
-    bounds_of("blob 0.5 2\n0 0 0 1 1\n3 0 0 0.5 -1\n", &lo, &hi);
-    assert_vec(lo, -1, -1, -1);
-    assert_vec(hi, 3.5, 1, 1);
-}
-
-Test(scene, bounds_of_polyhedra_are_the_boxes_of_their_vertices)
-{
-    vec3 lo, hi;
     /* the corner tetrahedron (0 0 0) (2 0 0) (0 2 0) (0 0 2) */
-    bounds_of("polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 2\n", &lo, &hi);
+    vertex_box_of("polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 2\n", &lo, &hi);
     assert_near(lo, 0, 0, 0, 1e-15);
     assert_near(hi, 2, 2, 2, 1e-15);
     /* the octahedron |x| + |y| + |z| <= 1, four planes at each vertex */
-    bounds_of("polyhedron 8\n 1 1 1 1\n 1 1 -1 1\n 1 -1 1 1\n 1 -1 -1 1\n"
-              "-1 1 1 1\n-1 1 -1 1\n-1 -1 1 1\n-1 -1 -1 1\n",
-              &lo, &hi);
+    vertex_box_of("polyhedron 8\n 1 1 1 1\n 1 1 -1 1\n 1 -1 1 1\n 1 -1 -1 1\n"
+                  "-1 1 1 1\n-1 1 -1 1\n-1 -1 1 1\n-1 -1 -1 1\n",
+                  &lo, &hi);
     assert_near(lo, -1, -1, -1, 1e-15);
     assert_near(hi, 1, 1, 1, 1e-15);
     /* a unit cube with every plane given twice and a redundant cut that
      * only touches a corner (x + y + z <= 3) */
-    bounds_of("polyhedron 13\n1 0 0 1\n-1 0 0 0\n0 1 0 1\n0 -1 0 0\n0 0 1 1\n0 0 -1 0\n"
-              "2 0 0 2\n-2 0 0 0\n0 2 0 2\n0 -2 0 0\n0 0 2 2\n0 0 -2 0\n1 1 1 3\n",
-              &lo, &hi);
+    vertex_box_of("polyhedron 13\n1 0 0 1\n-1 0 0 0\n0 1 0 1\n0 -1 0 0\n0 0 1 1\n0 0 -1 0\n"
+                  "2 0 0 2\n-2 0 0 0\n0 2 0 2\n0 -2 0 0\n0 0 2 2\n0 0 -2 0\n1 1 1 3\n",
+                  &lo, &hi);
     assert_near(lo, 0, 0, 0, 1e-15);
     assert_near(hi, 1, 1, 1, 1e-15);
     /* a cube cut by x + y + z <= 0.5: a corner tetrahedron again */
-    bounds_of("box 0 0 0 1 1 1\n", &lo, &hi);
-    bounds_of("polyhedron 7 1 0 0 1 -1 0 0 0 0 1 0 1 0 -1 0 0 0 0 1 1 0 0 -1 0 1 1 1 0.5\n", &lo, &hi);
+    vertex_box_of("polyhedron 7 1 0 0 1 -1 0 0 0 0 1 0 1 0 -1 0 0 0 0 1 1 0 0 -1 0 1 1 1 0.5\n", &lo, &hi);
     assert_near(lo, 0, 0, 0, 1e-15);
     assert_near(hi, 0.5, 0.5, 0.5, 1e-15);
 }
 
-Test(scene, bounds_of_polyhedra_built_by_hand)
+Test(scene, a_vertex_box_of_half_spaces_given_by_hand)
 {
-    /* scene.h lets normals be of any length; an empty polyhedron adds
-     * nothing, an unbounded one makes the box infinite. */
-    scene s;
-    scene_init(&s);
-    static const halfspace cube[6] = {{{-2, 0, 0}, 0}, {{2, 0, 0}, 2}, {{0, -3, 0}, 0},
-                                      {{0, 3, 0}, 3},  {{0, 0, -4}, 0}, {{0, 0, 4}, 4}};
-    for (int k = 0; k < 6; k++)
-        scene_add_halfspace(&s, cube[k]);
-    scene_add_prim(&s, (primitive){.kind = PRIM_POLYHEDRON, .u.polyhedron = {0, 6}});
-    vec3 lo, hi;
-    scene_bounds(&s, &lo, &hi);
+    /* scene.h lets normals be of any length; an empty polyhedron has no
+     * vertex, an unbounded one is said to be so. */
+    static const halfspace cube[7] = {{{-2, 0, 0}, 0}, {{2, 0, 0}, 2}, {{0, -3, 0}, 0}, {{0, 3, 0}, 3},
+                                      {{0, 0, -4}, 0}, {{0, 0, 4}, 4},  {{1, 0, 0}, -1}};
+    vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    cr_assert(scene_halfspace_box(cube, 6, &lo, &hi));
     assert_near(lo, 0, 0, 0, 1e-15);
     assert_near(hi, 1, 1, 1, 1e-15);
-    /* the same cube with x <= -1 as well: empty */
-    scene_add_halfspace(&s, (halfspace){v3(1, 0, 0), -1});
-    s.prims[0].u.polyhedron.count = 7;
-    scene_bounds(&s, &lo, &hi);
+    /* the same cube with x <= -1 as well: empty, the box untouched */
+    lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+    cr_assert(scene_halfspace_box(cube, 7, &lo, &hi));
     cr_assert(lo.x > hi.x && lo.y > hi.y && lo.z > hi.z);
     /* the cube without its top: unbounded */
-    s.prims[0].u.polyhedron.count = 5;
-    scene_bounds(&s, &lo, &hi);
-    cr_assert(isinf(lo.x) && lo.x < 0 && isinf(hi.z) && hi.z > 0);
-    scene_free(&s);
-}
-
-Test(scene, bounds_of_bezier_csg_and_mesh)
-{
-    vec3 lo, hi;
-    char text[1024];
-    bezier_text(text, sizeof text, "");
-    bounds_of(text + strlen(VIEW), &lo, &hi);
-    assert_vec(lo, 0, 0, 0);
-    assert_vec(hi, 3, 3, 15);
-    /* a csg node adds nothing of its own: its operands are primitives */
-    bounds_of("csg intersection s 0 0 0 1 s 10 0 0 2\n", &lo, &hi);
-    assert_vec(lo, -1, -2, -2);
-    assert_vec(hi, 12, 2, 2);
-    /* a glTF triangle: three vertices (u.poly, as a patch) */
-    scene s;
-    scene_init(&s);
-    scene_add_vertex(&s, v3(9, 9, 9), v3(0, 0, 1)); /* not the mesh's */
-    scene_add_vertex(&s, v3(1, 2, 3), v3(0, 0, 1));
-    scene_add_vertex(&s, v3(-1, 5, 0), v3(0, 0, 1));
-    scene_add_vertex(&s, v3(0, 0, 7), v3(0, 0, 1));
-    scene_add_prim(&s, (primitive){.kind = PRIM_MESH, .u.poly = {1, 3}});
-    scene_bounds(&s, &lo, &hi);
-    assert_vec(lo, -1, 0, 0);
-    assert_vec(hi, 1, 5, 7);
-    scene_free(&s);
+    cr_assert_not(scene_halfspace_box(cube, 5, &lo, &hi));
+    /* two planes only (normals spanning a plane): unbounded too */
+    cr_assert_not(scene_halfspace_box(cube, 2, &lo, &hi));
 }
 
 /* `gltf FILE` includes a glTF file's triangles with the current material;

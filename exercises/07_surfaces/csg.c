@@ -4,8 +4,10 @@
  *            on those lists: walk both lists' boundaries in order of t,
  *            keep track of being inside A and inside B, and a boundary of
  *            the result is wherever "inside A op B" changes
- * Slides:    "Computing Intersections" (CSG by span lists: Roth, "Ray
- *            Casting for Modeling Solids", 1982)
+ * Slides:    "Ray Casting Quadrics" (constructive solid geometry: union,
+ *            intersection, set difference)
+ * Sources:   not in the lecture: span lists, Roth, Ray Casting for Modeling
+ *            Solids, 1982
  * Builds on: solid.h (span lists)
  * New:       csg_is_inside(), csg_combine(), csg_bounds()
  */

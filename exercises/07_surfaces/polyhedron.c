@@ -4,8 +4,9 @@
  *            it at the farthest plane it crosses inward and leaves it at the
  *            nearest plane it crosses outward, and misses when it would
  *            leave before it enters
- * Slides:    "Computing Intersections" (the method of Haines, "Fast
- *            Ray–Convex Polyhedron Intersection", Graphics Gems II, 1991)
+ * Slides:    "Ray Tracing Polyhedra", "Polyhedra"
+ * Sources:   Haines, Fast Ray–Convex Polyhedron Intersection, Graphics Gems
+ *            II, 1991 (the slide's method, written out)
  * Builds on: nothing (common/vec3.h); where a ray meets one plane as in
  *            02_intersections' plane.c
  * New:       polyhedron_spans(), polyhedron_box(), polyhedron_bounds()

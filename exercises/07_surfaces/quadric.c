@@ -4,7 +4,7 @@
  *            quadratic in t, solved without cancellation; the solid f < 0
  *            lies between its roots, outside them, or on one side of a
  *            single root, and a box clips it to finite spans
- * Slides:    "Computing Intersections" (the quadric in matrix form)
+ * Slides:    "Quadrics", "Ray Casting Quadrics" (the quadric in matrix form)
  * Builds on: 01_ray_casting (the sphere's quadratic, here for any quadric),
  *            polyhedron.c (the box), csg.c (clipping is an intersection)
  * New:       quadric_line_spans(), quadric_spans(), quadric_value(),

@@ -6,7 +6,8 @@
  *            quartic is ill-conditioned unless it is set up well: solve it
  *            about the point of the ray nearest the torus, in units of its
  *            size, and with a solver that isolates roots (quartic.c)
- * Slides:    "Ray-Torus Intersection"
+ * Slides:    "History of Intersection Algorithms" (tori; the quartic is not in
+ *            the lecture)
  * Builds on: nothing (common/vec3.h, common/scene.h); quartic.c, solid.h
  * New:       torus_intersect(), torus_normal(), torus_spans(), torus_bounds()
  */

@@ -4,9 +4,11 @@
  *            equations once the ray is written as two planes; subdivision
  *            (the convex hull property) isolates the roots, Newton's method
  *            polishes each to full precision; no triangles anywhere
- * Slides:    "Computing Intersections" (parametric patches: Kajiya, "Ray
- *            tracing parametric patches", SIGGRAPH 1982; Martin et al.,
- *            "Practical ray tracing of trimmed NURBS surfaces", JGT 2000)
+ * Slides:    "Computing Intersections" (parametric surfaces), "History of
+ *            Intersection Algorithms" (bicubic patches)
+ * Sources:   not in the lecture: Kajiya, Ray tracing parametric patches,
+ *            SIGGRAPH 1982; Martin et al., Practical ray tracing of trimmed
+ *            NURBS surfaces, JGT 2000
  * Builds on: nothing (common/vec3.h)
  * New:       bezier_point(), bezier_normal(), bezier_intersect(),
  *            bezier_bounds()

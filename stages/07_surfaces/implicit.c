@@ -4,11 +4,11 @@
  *            along the ray until f − threshold changes sign and bisecting
  *            that bracket; a fixed step can walk over a thin feature, a step
  *            from a Lipschitz bound on f (sphere tracing) cannot
- * Slides:    "Computing Intersections" (implicit surfaces; Hart, "Sphere
- *            Tracing: a geometric method for the antialiased ray tracing of
- *            implicit surfaces", The Visual Computer 12, 1996; the field of
- *            Wyvill, McPheeters and Wyvill, "Data structure for soft
- *            objects", The Visual Computer 2, 1986)
+ * Slides:    "Implicit Surfaces" (the general case by numerical methods)
+ * Sources:   not in the lecture: Hart, Sphere Tracing: a geometric method for
+ *            the antialiased ray tracing of implicit surfaces, The Visual
+ *            Computer 12, 1996; the field of Wyvill, McPheeters and Wyvill,
+ *            Data structure for soft objects, The Visual Computer 2, 1986
  * Builds on: 01_ray_casting (sphere_intersect: each ball's bounding sphere)
  * New:       implicit_default_opts(), blob_field(), blob_lipschitz(),
  *            blob_intersect(), blob_normal(), blob_bounds()

@@ -444,6 +444,20 @@ Test(recursive, a_glass_slab_shifts_the_ray_but_keeps_its_direction)
 
 /* ---------------------------------------------------- recording the tree */
 
+/* A wall, a mirror sphere, a glass sphere and a light, for fans of rays
+ * from the origin down −z. */
+static void mirror_glass_and_wall(void)
+{
+    s.background = v3(0.3, 0.5, 0.7);
+    s.ambient = 0.1;
+    add_square(-8, 3, true, add_material(v3(0.8, 0.8, 0.8), 0.8, 0.2, 0, 1));
+    add_sphere(v3(-1, 0, -5), 1, add_material(v3(0.9, 0.9, 0.9), 0.1, 0.8, 0, 1));
+    add_sphere(v3(1.2, 0, -4), 0.8, add_material(v3(1, 1, 1), 0.05, 0.1, 0.85, 1.5));
+    light l = {.pos = {3, 5, 2}, .color = {1, 1, 1}, .has_color = true};
+    scene_add_light(&s, l);
+    intersect_prepare(&s);
+}
+
 static int count_nodes(const node *n)
 {
     if (!n)
@@ -459,14 +473,7 @@ Test(recursive, an_observer_hears_every_ray_and_changes_no_counter_and_no_colour
     /* A mirror sphere, a glass sphere, a wall and a light; a fan of rays
      * traced once without and once with an observer.  It hears one ray per
      * ray counted, and changes nothing. */
-    s.background = v3(0.3, 0.5, 0.7);
-    s.ambient = 0.1;
-    add_square(-8, 3, true, add_material(v3(0.8, 0.8, 0.8), 0.8, 0.2, 0, 1));
-    add_sphere(v3(-1, 0, -5), 1, add_material(v3(0.9, 0.9, 0.9), 0.1, 0.8, 0, 1));
-    add_sphere(v3(1.2, 0, -4), 0.8, add_material(v3(1, 1, 1), 0.05, 0.1, 0.85, 1.5));
-    light l = {.pos = {3, 5, 2}, .color = {1, 1, 1}, .has_color = true};
-    scene_add_light(&s, l);
-    intersect_prepare(&s);
+    mirror_glass_and_wall();
     tr.max_depth = 6;
     stats plain = {0}, recorded = {0};
     for (int j = 0; j < 16; j++)
@@ -535,14 +542,7 @@ Test(recursive, every_ray_asks_through_the_tracing_context)
      * light: with opaque shadows every eye, reflected and transmitted ray
      * asks `nearest` once and every shadow ray asks `any` once; nothing
      * goes around the context to the linear search. */
-    s.background = v3(0.3, 0.5, 0.7);
-    s.ambient = 0.1;
-    add_square(-8, 3, true, add_material(v3(0.8, 0.8, 0.8), 0.8, 0.2, 0, 1));
-    add_sphere(v3(-1, 0, -5), 1, add_material(v3(0.9, 0.9, 0.9), 0.1, 0.8, 0, 1));
-    add_sphere(v3(1.2, 0, -4), 0.8, add_material(v3(1, 1, 1), 0.05, 0.1, 0.85, 1.5));
-    light l = {.pos = {3, 5, 2}, .color = {1, 1, 1}, .has_color = true};
-    scene_add_light(&s, l);
-    intersect_prepare(&s);
+    mirror_glass_and_wall();
     counting_query q = {.s = &s};
     tr.ctx.query = (scene_query){.nearest = count_nearest, .any = count_any, .ctx = &q};
     for (int j = 0; j < 8; j++)

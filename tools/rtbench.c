@@ -64,7 +64,8 @@ static const char HELP[] =
     "Build one acceleration structure over SCENE's primitives and cast rays through it (nearest hit\n"
     "only, no shading); print the figures as one JSON object on stdout.\n"
     "\n"
-    "  --accel K          none, grid, hgrid, octree, bvh, kdtree or embree (default bvh)\n"
+    "  --accel K          none, grid, hgrid, octree, bvh-binary, bvh, kdtree or embree (default bvh;\n"
+    "                     bvh is stage 09's 4-wide tree, bvh-binary the binary one it is made from)\n"
     "  --rays R           primary: one ray through each pixel centre of the scene's camera\n"
     "                     diffuse: from each primary hit, offset off the surface, one cosine-\n"
     "                              distributed direction about the normal (incoherent rays)\n"
@@ -100,8 +101,11 @@ typedef struct {
 } structure;
 
 static const structure STRUCTURES[] = {
-    {"none", &accel_none}, {"grid", &grid_method}, {"hgrid", &hgrid_method}, {"octree", &octree_method},
-    {"bvh", &bvh_method},  {"kdtree", &kdtree_method}, {"embree", NULL},
+    {"none", &accel_none},     {"grid", &grid_method},
+    {"hgrid", &hgrid_method},  {"octree", &octree_method},
+    {"bvh-binary", &bvh_binary_method}, /* stage 09's lesson, the binary tree (bvh.c) */
+    {"bvh", &bvh_wide_method},          /* the same made fast (wide.c), what --accel bvh walks */
+    {"kdtree", &kdtree_method}, {"embree", NULL},
 };
 enum { NSTRUCTURES = sizeof STRUCTURES / sizeof STRUCTURES[0] };
 
@@ -132,7 +136,7 @@ static const structure *default_reference(const structure *tested, int items)
 {
     if (items <= CHECK_BRUTE_MAX_ITEMS && tested->method != &accel_none)
         return structure_named("none");
-    return structure_named(tested->method == &bvh_method ? "kdtree" : "bvh");
+    return structure_named(tested->method == &bvh_wide_method ? "kdtree" : "bvh");
 }
 
 /* ---------------------------------------------------------------- options */
@@ -161,8 +165,8 @@ static int parse_structure(const char *value, const char *option, const structur
     *out = structure_named(value);
     if (*out)
         return -1;
-    fprintf(stderr, "rtbench: %s wants none, grid, hgrid, octree, bvh, kdtree or embree, not %s\n%s", option,
-            value, USAGE);
+    fprintf(stderr, "rtbench: %s wants none, grid, hgrid, octree, bvh-binary, bvh, kdtree or embree, not %s\n%s",
+            option, value, USAGE);
     return 2;
 }
 
@@ -750,7 +754,7 @@ static int make_rays(const options *opt, const scene *s, const surfaces_items *i
         break;
     }
     accel a;
-    if (accel_build(&bvh_method, &it->items, &a) != 0)
+    if (accel_build(&bvh_wide_method, &it->items, &a) != 0)
         return 1;
     int status = make_diffuse(s, &a, opt->seed, rays);
     accel_free(&a);

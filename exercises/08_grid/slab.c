@@ -20,6 +20,6 @@ bool slab_clip(aabb b, vec3 o, vec3 inv_d, double *t0, double *t1)
 {
     const double lo[3] = {b.lo.x, b.lo.y, b.lo.z}, hi[3] = {b.hi.x, b.hi.y, b.hi.z};
     const double oc[3] = {o.x, o.y, o.z}, inv[3] = {inv_d.x, inv_d.y, inv_d.z};
-    /* TODO 8.6: per slab, enter at the nearer plane and leave at the farther one; keep the latest entry and the earliest exit */
+    /* TODO 8.6: enter each slab at its nearer plane; keep the latest entry and the earliest exit */
     return !(*t0 > *t1);
 }

@@ -1,9 +1,11 @@
-/* Known answers for sah.c and bvh.c: the SAH of a split worked out by hand,
- * the float rounding that keeps every box outward, binary trees whose every
- * node is checked against its items, hand-made scenes whose splits are
- * derived below, the order and the counters of a traversal, the shadow
- * ray's early exit, and the exact agreement with the linear search on
- * random, degenerate, huge and tiny scenes. */
+/* Known answers for sah.c, bvh.c and wide.c: the SAH of a split worked out
+ * by hand, the float rounding that keeps every box outward, binary trees
+ * whose every node is checked against its items, hand-made scenes whose
+ * splits are derived below, the order and the counters of a traversal, the
+ * shadow ray's early exit, and the exact agreement with the linear search
+ * on random, degenerate, huge and tiny scenes.  Every test of a walk runs
+ * on both trees: the lesson's binary one (bvh.c) and the 4-wide one made
+ * fast (wide.c) must give the linear search's answers, bit for bit. */
 #include <criterion/criterion.h>
 #include <float.h>
 #include <math.h>
@@ -15,6 +17,10 @@
 #include "testing.h"
 
 #define EPS 1e-12
+
+/* The two trees --bvh picks from, walked by every test below. */
+static const accel_method *const TREES[] = {&bvh_binary_method, &bvh_wide_method};
+#define NTREES 2
 
 static bvh_params params(int max_leaf, int bins, double cost_traversal, double cost_intersect)
 {
@@ -64,9 +70,16 @@ Test(bvh, default_params_are_the_documented_ones)
     cr_assert_eq(d.bins, 16);
     cr_assert_eq(d.cost_traversal, 1);
     cr_assert_eq(d.cost_intersect, 2);
+    cr_assert_eq(d.layout, BVH_WIDE);
     cr_assert_str_eq(bvh_method.name, "bvh");
     cr_assert_str_eq(bvh_method.stage, "09_bvh");
     cr_assert_null(bvh_method.params);
+    for (int k = 0; k < NTREES; k++) {
+        cr_assert_str_eq(TREES[k]->stage, "09_bvh");
+        cr_assert_null(TREES[k]->params);
+    }
+    cr_assert_str_eq(bvh_binary_method.name, "bvh-binary");
+    cr_assert_str_eq(bvh_wide_method.name, "bvh-wide");
 }
 
 /* ---------------------------------------------------------------- float copies, rounded outward */
@@ -263,10 +276,11 @@ static bvh_binary check_binary(const accel_items *items, const bvh_params *p)
     return t;
 }
 
+/* The 4-wide tree of wide.c, for bvh_wide_check. */
 static void *build(const accel_items *items, const bvh_params *p, accel_info *info)
 {
     memset(info, 0, sizeof *info);
-    void *b = bvh_method.build(items, p, info);
+    void *b = bvh_wide_method.build(items, p, info);
     cr_assert_not_null(b);
     return b;
 }
@@ -299,7 +313,16 @@ Test(bvh, binary_tree_is_sound_on_random_scenes)
                           info.depth, t.depth);
                 cr_assert_gt(info.nodes, info.leaves);
                 cr_assert_gt(info.cost, 0);
-                bvh_method.destroy(bv);
+                bvh_wide_method.destroy(bv);
+                /* The binary tree as bvh.c walks it: sah.c's, figures and all. */
+                memset(&info, 0, sizeof info);
+                bv = bvh_binary_method.build(items, &p, &info);
+                cr_assert_not_null(bv);
+                cr_assert(info.nodes == t.nnodes && info.leaves == leaves && info.depth == t.depth &&
+                              info.refs == n && info.empty == 0,
+                          "n %d: %ld nodes, %ld leaves, depth %d", n, info.nodes, info.leaves, info.depth);
+                cr_assert_gt(info.cost, 0);
+                bvh_binary_method.destroy(bv);
                 bvh_binary_free(&t);
                 cr_assert_null(t.nodes);
             }
@@ -317,8 +340,8 @@ Test(bvh, check_finds_nothing_wrong_in_built_trees)
                 bvh_params p = params(LEAVES[l], BINS[b], 1, 2);
                 accel_info info;
                 void *bv = build(items, &p, &info);
-                cr_assert_eq(bvh_check(bv, items), 0, "n %d, leaf %d, bins %d", SIZES[s], LEAVES[l], BINS[b]);
-                bvh_method.destroy(bv);
+                cr_assert_eq(bvh_wide_check(bv, items), 0, "n %d, leaf %d, bins %d", SIZES[s], LEAVES[l], BINS[b]);
+                bvh_wide_method.destroy(bv);
             }
         check_scene_free(&cs);
     }
@@ -331,7 +354,7 @@ Test(bvh, check_counts_what_is_wrong)
     const accel_items *items = check_scene_random(&cs, 7, 50, 50, 2);
     accel_info info;
     void *bv = build(items, NULL, &info);
-    cr_assert_eq(bvh_check(bv, items), 0);
+    cr_assert_eq(bvh_wide_check(bv, items), 0);
     /* Every box moved 100 to the right: none is inside its leaf any more. */
     cr_assert_eq(items->n, 100);
     aabb moved[100];
@@ -339,12 +362,12 @@ Test(bvh, check_counts_what_is_wrong)
         moved[i] = (aabb){v3_add(items->box[i].lo, v3(100, 0, 0)), v3_add(items->box[i].hi, v3(100, 0, 0))};
     accel_items shifted = *items;
     shifted.box = moved;
-    cr_assert_geq(bvh_check(bv, &shifted), 100);
+    cr_assert_geq(bvh_wide_check(bv, &shifted), 100);
     /* One item fewer than the tree holds. */
     accel_items fewer = *items;
     fewer.n = 99;
-    cr_assert_gt(bvh_check(bv, &fewer), 0);
-    bvh_method.destroy(bv);
+    cr_assert_gt(bvh_wide_check(bv, &fewer), 0);
+    bvh_wide_method.destroy(bv);
     check_scene_free(&cs);
 }
 
@@ -406,8 +429,14 @@ Test(bvh, sah_separates_two_clusters_and_keeps_each_a_leaf)
     cr_assert_eq(info.refs, 6);
     cr_assert_eq(info.depth, 1);
     cr_assert_float_eq(info.cost, 1 + 77.6 / 206.2, 1e-6);
-    cr_assert_eq(bvh_check(bv, items), 0);
-    bvh_method.destroy(bv);
+    cr_assert_eq(bvh_wide_check(bv, items), 0);
+    bvh_wide_method.destroy(bv);
+    /* The binary tree: the same node and leaves, the same SAH. */
+    memset(&info, 0, sizeof info);
+    bv = bvh_binary_method.build(items, &p, &info);
+    cr_assert(info.nodes == 3 && info.leaves == 2 && info.refs == 6 && info.depth == 1);
+    cr_assert_float_eq(info.cost, 1 + 77.6 / 206.2, 1e-6);
+    bvh_binary_method.destroy(bv);
 }
 
 Test(bvh, cheaper_traversal_splits_the_clusters_down_to_single_items)
@@ -479,17 +508,27 @@ static const bvh_params *variants(int k)
 
 static void agree(const accel_items *items, uint64_t seed, int nrays, bool expect_hits)
 {
-    for (int k = 0; k < NVARIANTS; k++) {
-        accel_method m = bvh_method;
-        m.params = variants(k);
-        int hits = check_against_brute(&m, items, seed + (uint64_t)k, nrays);
+    for (int tree = 0; tree < NTREES; tree++) {
+        for (int k = 0; k < NVARIANTS; k++) {
+            accel_method m = *TREES[tree];
+            m.params = variants(k);
+            int hits = check_against_brute(&m, items, seed + (uint64_t)k, nrays);
+            if (expect_hits)
+                cr_assert_gt(hits, 0, "%s, variant %d: no ray hit", m.name, k);
+        }
+        /* params NULL: the defaults */
+        int hits = check_against_brute(TREES[tree], items, seed, nrays);
         if (expect_hits)
-            cr_assert_gt(hits, 0, "variant %d: no ray hit", k);
+            cr_assert_gt(hits, 0);
     }
-    /* params NULL: the defaults */
-    int hits = check_against_brute(&bvh_method, items, seed, nrays);
-    if (expect_hits)
-        cr_assert_gt(hits, 0);
+    /* and the one --accel bvh builds, picking by --bvh */
+    for (int layout = BVH_BINARY; layout <= BVH_WIDE; layout++) {
+        bvh_params p = bvh_default_params();
+        p.layout = layout;
+        accel_method m = bvh_method;
+        m.params = &p;
+        check_against_brute(&m, items, seed, nrays / 4);
+    }
 }
 
 Test(bvh, agrees_with_brute_force_on_random_scenes)
@@ -508,11 +547,12 @@ Test(bvh, agrees_with_brute_force_on_a_large_dense_scene)
 {
     check_scene cs;
     const accel_items *items = check_scene_random(&cs, 4, 1500, 1500, 1);
-    for (int k = 0; k < 3; k++) {
-        accel_method m = bvh_method;
-        m.params = variants(k);
-        cr_assert_gt(check_against_brute(&m, items, 40 + (uint64_t)k, 600), 100);
-    }
+    for (int tree = 0; tree < NTREES; tree++)
+        for (int k = 0; k < 3; k++) {
+            accel_method m = *TREES[tree];
+            m.params = variants(k);
+            cr_assert_gt(check_against_brute(&m, items, 40 + (uint64_t)k, 600), 100);
+        }
     check_scene_free(&cs);
 }
 
@@ -529,22 +569,28 @@ Test(bvh, no_items_build_and_never_hit)
     cr_assert_eq(t.depth, 0);
     bvh_binary_free(&t);
 
-    accel_info info;
-    void *bv = build(items, NULL, &info);
-    cr_assert_eq(info.refs, 0);
-    cr_assert_eq(info.leaves, 1);
-    cr_assert_eq(info.empty, 1);
-    cr_assert_eq(bvh_check(bv, items), 0);
-    stats st;
-    memset(&st, 0, sizeof st);
-    accel_hit ah;
-    accel_hit_init(&ah, INFINITY);
-    cr_assert_not(bvh_method.nearest(bv, items, make_ray(v3(0, 0, 0), v3(1, 0, 0)), 0, INFINITY, &ah, &st));
-    cr_assert_eq(ah.item, -1);
-    cr_assert_not(bvh_method.any(bv, items, make_ray(v3(0, 0, 0), v3(1, 0, 0)), 0, INFINITY, &st));
-    cr_assert_not(bvh_method.any(bv, items, make_ray(v3(0, 0, 0), v3(0, -0.0, 1)), -1, INFINITY, &st));
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
-    bvh_method.destroy(bv);
+    for (int k = 0; k < NTREES; k++) {
+        const accel_method *m = TREES[k];
+        accel_info info;
+        memset(&info, 0, sizeof info);
+        void *bv = m->build(items, NULL, &info);
+        cr_assert_not_null(bv);
+        cr_assert_eq(info.refs, 0);
+        cr_assert_eq(info.leaves, 1);
+        cr_assert_eq(info.empty, 1);
+        if (m == &bvh_wide_method)
+            cr_assert_eq(bvh_wide_check(bv, items), 0);
+        stats st;
+        memset(&st, 0, sizeof st);
+        accel_hit ah;
+        accel_hit_init(&ah, INFINITY);
+        cr_assert_not(m->nearest(bv, items, make_ray(v3(0, 0, 0), v3(1, 0, 0)), 0, INFINITY, &ah, &st));
+        cr_assert_eq(ah.item, -1);
+        cr_assert_not(m->any(bv, items, make_ray(v3(0, 0, 0), v3(1, 0, 0)), 0, INFINITY, &st));
+        cr_assert_not(m->any(bv, items, make_ray(v3(0, 0, 0), v3(0, -0.0, 1)), -1, INFINITY, &st));
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
+        m->destroy(bv);
+    }
     agree(items, 51, 100, false);
     check_scene_free(&cs);
 }
@@ -559,13 +605,14 @@ static bool agree_ray(const accel *fast, const accel *slow, ray r, double t_min,
     memset(&hs, 0, sizeof hs);
     bool f = accel_nearest(fast, r, t_min, t_max, &hf, &st);
     bool s = accel_nearest(slow, r, t_min, t_max, &hs, &st);
-    cr_assert_eq(f, s, "%s, ray %d (o %a %a %a, d %a %a %a, t %a .. %a): hit %d, brute force %d", what, k, r.o.x,
-                 r.o.y, r.o.z, r.d.x, r.d.y, r.d.z, t_min, t_max, f, s);
+    const char *tree = fast->method.name;
+    cr_assert_eq(f, s, "%s, %s, ray %d (o %a %a %a, d %a %a %a, t %a .. %a): hit %d, brute force %d", tree, what, k,
+                 r.o.x, r.o.y, r.o.z, r.d.x, r.d.y, r.d.z, t_min, t_max, f, s);
     if (s)
-        cr_assert(hf.prim == hs.prim && hf.t == hs.t, "%s, ray %d: prim %d t %.17g, brute force %d %.17g", what, k,
-                  hf.prim, hf.t, hs.prim, hs.t);
-    cr_assert_eq(accel_any(fast, r, t_min, t_max, &st), s, "%s, ray %d (o %a %a %a, d %a %a %a): any-hit", what, k,
-                 r.o.x, r.o.y, r.o.z, r.d.x, r.d.y, r.d.z);
+        cr_assert(hf.prim == hs.prim && hf.t == hs.t, "%s, %s, ray %d: prim %d t %.17g, brute force %d %.17g", tree,
+                  what, k, hf.prim, hf.t, hs.prim, hs.t);
+    cr_assert_eq(accel_any(fast, r, t_min, t_max, &st), s, "%s, %s, ray %d (o %a %a %a, d %a %a %a): any-hit", tree,
+                 what, k, r.o.x, r.o.y, r.o.z, r.d.x, r.d.y, r.d.z);
     return s;
 }
 
@@ -597,24 +644,27 @@ Test(bvh, coincident_items_are_halved_and_every_tie_is_seen)
 
     /* Every copy is hit at the same t: none can be pruned (only a box
      * entered strictly beyond the best hit is), and the lowest item wins. */
-    accel a;
-    cr_assert_eq(accel_build(&bvh_method, items, &a), 0);
-    cr_assert_eq(bvh_check(a.structure, items), 0);
-    stats st;
-    memset(&st, 0, sizeof st);
-    hit h;
-    cr_assert(accel_nearest(&a, make_ray(v3(0.5, -0.25, -5), v3(0, 0, 1)), 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(h.prim, 0);
-    cr_assert_float_eq(h.t, 5.25, EPS);
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 2000);
-    /* The shadow ray stops at the first. */
-    memset(&st, 0, sizeof st);
-    cr_assert(accel_any(&a, make_ray(v3(0.5, -0.25, -5), v3(0, 0, 1)), 1e-9, INFINITY, &st));
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 1);
-    accel_free(&a);
-    accel_method m = bvh_method;
-    m.params = variants(1);
-    cr_assert_gt(check_against_brute(&m, items, 61, 150), 0);
+    for (int k = 0; k < NTREES; k++) {
+        accel a;
+        cr_assert_eq(accel_build(TREES[k], items, &a), 0);
+        if (TREES[k] == &bvh_wide_method)
+            cr_assert_eq(bvh_wide_check(a.structure, items), 0);
+        stats st;
+        memset(&st, 0, sizeof st);
+        hit h;
+        cr_assert(accel_nearest(&a, make_ray(v3(0.5, -0.25, -5), v3(0, 0, 1)), 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(h.prim, 0);
+        cr_assert_float_eq(h.t, 5.25, EPS);
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 2000, "%s", TREES[k]->name);
+        /* The shadow ray stops at the first. */
+        memset(&st, 0, sizeof st);
+        cr_assert(accel_any(&a, make_ray(v3(0.5, -0.25, -5), v3(0, 0, 1)), 1e-9, INFINITY, &st));
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 1, "%s", TREES[k]->name);
+        accel_free(&a);
+        accel_method m = *TREES[k];
+        m.params = variants(1);
+        cr_assert_gt(check_against_brute(&m, items, 61, 150), 0);
+    }
     check_scene_free(&cs);
 }
 
@@ -698,25 +748,28 @@ Test(bvh, deep_pathological_tree_falls_back_to_halving)
     cr_assert_eq(t.nodes[node].count, -1);
     bvh_binary_free(&t);
 
-    accel_method m = bvh_method;
-    m.params = &p;
-    accel a;
-    cr_assert_eq(accel_build(&m, items, &a), 0);
-    cr_assert_eq(bvh_check(a.structure, items), 0);
-    stats st;
-    memset(&st, 0, sizeof st);
-    hit h;
-    /* From x = 2 along -x: item 0 (x = 1) at t = 1. */
-    cr_assert(accel_nearest(&a, make_ray(v3(2, 0.5, 0.5), v3(-1, 0, 0)), 0, INFINITY, &h, &st));
-    cr_assert(h.prim == 0 && h.t == 1, "prim %d at %a", h.prim, h.t);
-    /* From x = -1 along +x: t = 1 + 4^-i rounds to exactly 1 for i >= 27
-     * (4^-27 = 2^-54 is below half an ulp of 1, 2^-53; 4^-26 = 2^-52 is one
-     * ulp), so items 27 .. 74 tie at t = 1,
-     * the deepest leaves among them: the lowest, 27, wins. */
-    cr_assert(accel_nearest(&a, make_ray(v3(-1, 0.5, 0.5), v3(1, 0, 0)), 0, INFINITY, &h, &st));
-    cr_assert(h.prim == 27 && h.t == 1, "prim %d at %a", h.prim, h.t);
-    accel_free(&a);
-    cr_assert_gt(check_against_brute(&m, items, 91, 2000), 100);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel_method m = *TREES[tree];
+        m.params = &p;
+        accel a;
+        cr_assert_eq(accel_build(&m, items, &a), 0);
+        if (TREES[tree] == &bvh_wide_method)
+            cr_assert_eq(bvh_wide_check(a.structure, items), 0);
+        stats st;
+        memset(&st, 0, sizeof st);
+        hit h;
+        /* From x = 2 along -x: item 0 (x = 1) at t = 1. */
+        cr_assert(accel_nearest(&a, make_ray(v3(2, 0.5, 0.5), v3(-1, 0, 0)), 0, INFINITY, &h, &st));
+        cr_assert(h.prim == 0 && h.t == 1, "prim %d at %a", h.prim, h.t);
+        /* From x = -1 along +x: t = 1 + 4^-i rounds to exactly 1 for i >= 27
+         * (4^-27 = 2^-54 is below half an ulp of 1, 2^-53; 4^-26 = 2^-52 is one
+         * ulp), so items 27 .. 74 tie at t = 1,
+         * the deepest leaves among them: the lowest, 27, wins. */
+        cr_assert(accel_nearest(&a, make_ray(v3(-1, 0.5, 0.5), v3(1, 0, 0)), 0, INFINITY, &h, &st));
+        cr_assert(h.prim == 27 && h.t == 1, "prim %d at %a", h.prim, h.t);
+        accel_free(&a);
+        cr_assert_gt(check_against_brute(&m, items, 91, 2000), 100);
+    }
 }
 
 Test(bvh, rays_in_the_faces_of_boxes_hit_them)
@@ -728,34 +781,38 @@ Test(bvh, rays_in_the_faces_of_boxes_hit_them)
     const aabb solids[] = {check_box3(0, 0, 0, 1, 1, 1), check_box3(2, 0, 0, 3, 1, 1)};
     check_boxes bs;
     const accel_items *items = check_boxes_make(&bs, solids, 2, false);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    const struct { vec3 o, d; int prim; double t; } rays[] = {
-        {{-1, 0, 0.5}, {1, 0, 0}, 0, 1},         /* in the face y = 0 */
-        {{-1, 0, 0.5}, {1, -0.0, 0}, 0, 1},      /* the same with d.y = -0 */
-        {{-1, 1, 0.5}, {1, -0.0, 0}, 0, 1},      /* in the face y = 1 */
-        {{5, 1, 1}, {-1, -0.0, -0.0}, 1, 2},     /* along the edge y = z = 1, from the right */
-        {{5, 0, 0}, {-1, 0, 0}, 1, 2},           /* along the edge y = z = 0 */
-        {{0.5, 0.5, -3}, {-0.0, -0.0, 1}, 0, 3}, /* along z */
-        {{1, 0.5, -3}, {0, -0.0, 2}, 0, 1.5},    /* in A's face x = 1 */
-        {{2, 0.5, 5}, {-0.0, 0, -1}, 1, 4},      /* in B's face x = 2 */
-        {{3, 1, 5}, {-0.0, -0.0, -0.5}, 1, 8},   /* along B's edge x = 3, y = 1 */
-    };
-    for (int k = 0; k < (int)(sizeof rays / sizeof rays[0]); k++) {
-        ray r = {rays[k].o, rays[k].d};
-        cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "face", k), "ray %d misses", k);
-        hit h;
-        stats st;
-        memset(&st, 0, sizeof st);
-        cr_assert(accel_nearest(&fast, r, 1e-9, INFINITY, &h, &st));
-        cr_assert(h.prim == rays[k].prim && h.t == rays[k].t, "ray %d: prim %d at %.17g", k, h.prim, h.t);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        const struct { vec3 o, d; int prim; double t; } rays[] = {
+            {{-1, 0, 0.5}, {1, 0, 0}, 0, 1},         /* in the face y = 0 */
+            {{-1, 0, 0.5}, {1, -0.0, 0}, 0, 1},      /* the same with d.y = -0 */
+            {{-1, 1, 0.5}, {1, -0.0, 0}, 0, 1},      /* in the face y = 1 */
+            {{5, 1, 1}, {-1, -0.0, -0.0}, 1, 2},     /* along the edge y = z = 1, from the right */
+            {{5, 0, 0}, {-1, 0, 0}, 1, 2},           /* along the edge y = z = 0 */
+            {{0.5, 0.5, -3}, {-0.0, -0.0, 1}, 0, 3}, /* along z */
+            {{1, 0.5, -3}, {0, -0.0, 2}, 0, 1.5},    /* in A's face x = 1 */
+            {{2, 0.5, 5}, {-0.0, 0, -1}, 1, 4},      /* in B's face x = 2 */
+            {{3, 1, 5}, {-0.0, -0.0, -0.5}, 1, 8},   /* along B's edge x = 3, y = 1 */
+        };
+        for (int k = 0; k < (int)(sizeof rays / sizeof rays[0]); k++) {
+            ray r = {rays[k].o, rays[k].d};
+            cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "face", k), "ray %d misses", k);
+            hit h;
+            stats st;
+            memset(&st, 0, sizeof st);
+            cr_assert(accel_nearest(&fast, r, 1e-9, INFINITY, &h, &st));
+            cr_assert(h.prim == rays[k].prim && h.t == rays[k].t, "ray %d: prim %d at %.17g", k, h.prim, h.t);
+        }
+        /* Just outside a face, parallel to it: no hit. */
+        ray above = make_ray(v3(-1, 1 + 0x1p-52, 0.5), v3(1, 0, 0));
+        ray below = make_ray(v3(-1, -0x1p-60, 0.5), v3(1, -0.0, 0));
+        cr_assert_not(agree_ray(&fast, &slow, above, 1e-9, INFINITY, "out", 0));
+        cr_assert_not(agree_ray(&fast, &slow, below, 1e-9, INFINITY, "out", 1));
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    /* Just outside a face, parallel to it: no hit. */
-    cr_assert_not(agree_ray(&fast, &slow, make_ray(v3(-1, 1 + 0x1p-52, 0.5), v3(1, 0, 0)), 1e-9, INFINITY, "out", 0));
-    cr_assert_not(agree_ray(&fast, &slow, make_ray(v3(-1, -0x1p-60, 0.5), v3(1, -0.0, 0)), 1e-9, INFINITY, "out", 1));
-    accel_free(&fast);
-    accel_free(&slow);
 }
 
 /* The sign of zero and exactly-zero components, on a random scene: each
@@ -764,33 +821,35 @@ Test(bvh, zero_and_negative_zero_directions_agree_with_brute_force)
 {
     check_scene cs;
     const accel_items *items = check_scene_random(&cs, 13, 300, 300, 2);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    rng g;
-    rng_seed(&g, 13, 2);
-    int hits = 0;
-    for (int k = 0; k < 400; k++) {
-        vec3 o = check_point(&g, 2.5), d = check_point(&g, 1);
-        for (int z = 0; z < 7; z++) {
-            vec3 e = d;
-            double zero = z % 2 ? -0.0 : 0.0;
-            switch (z / 2) {
-            case 0: e.x = zero; break;
-            case 1: e.y = zero; break;
-            case 2: e.x = zero; e.y = zero; break;
-            default: break; /* z = 6: the ray as drawn */
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        rng g;
+        rng_seed(&g, 13, 2);
+        int hits = 0;
+        for (int k = 0; k < 400; k++) {
+            vec3 o = check_point(&g, 2.5), d = check_point(&g, 1);
+            for (int z = 0; z < 7; z++) {
+                vec3 e = d;
+                double zero = z % 2 ? -0.0 : 0.0;
+                switch (z / 2) {
+                case 0: e.x = zero; break;
+                case 1: e.y = zero; break;
+                case 2: e.x = zero; e.y = zero; break;
+                default: break; /* z = 6: the ray as drawn */
+                }
+                hits += agree_ray(&fast, &slow, (ray){o, e}, 1e-9, INFINITY, "zero", k * 7 + z);
             }
-            hits += agree_ray(&fast, &slow, (ray){o, e}, 1e-9, INFINITY, "zero", k * 7 + z);
+            /* Along the axes, both signs of zero in the other components. */
+            vec3 axis[] = {{d.x, -0.0, 0.0}, {-0.0, d.y, -0.0}, {0.0, -0.0, d.z}};
+            for (int a = 0; a < 3; a++)
+                hits += agree_ray(&fast, &slow, (ray){o, axis[a]}, 1e-9, INFINITY, "axis", k * 3 + a);
         }
-        /* Along the axes, both signs of zero in the other components. */
-        vec3 axis[] = {{d.x, -0.0, 0.0}, {-0.0, d.y, -0.0}, {0.0, -0.0, d.z}};
-        for (int a = 0; a < 3; a++)
-            hits += agree_ray(&fast, &slow, (ray){o, axis[a]}, 1e-9, INFINITY, "axis", k * 3 + a);
+        cr_assert_gt(hits, 100);
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    cr_assert_gt(hits, 100);
-    accel_free(&fast);
-    accel_free(&slow);
     check_scene_free(&cs);
 }
 
@@ -832,13 +891,13 @@ Test(bvh, huge_scenes_take_the_double_test_and_agree_with_brute_force)
         bvh_binary_free(&t);
         accel_info info;
         void *bv = build(items, NULL, &info);
-        cr_assert_eq(bvh_check(bv, items), 0);
-        bvh_method.destroy(bv);
-        for (int k = 0; k < 3; k++) {
-            accel_method m = bvh_method;
-            m.params = variants(k);
-            cr_assert_gt(check_against_brute(&m, items, 170 + 10 * (uint64_t)s + (uint64_t)k, 1000), 0,
-                         "scale %g", scales[s]);
+        cr_assert_eq(bvh_wide_check(bv, items), 0);
+        bvh_wide_method.destroy(bv);
+        for (int k = 0; k < 3 * NTREES; k++) {
+            accel_method m = *TREES[k / 3];
+            m.params = variants(k % 3);
+            cr_assert_gt(check_against_brute(&m, items, 170 + 10 * (uint64_t)s + (uint64_t)(k % 3), 1000), 0,
+                         "%s, scale %g", m.name, scales[s]);
         }
         check_scene_free(&cs);
     }
@@ -851,32 +910,34 @@ Test(bvh, rays_beyond_the_float_test_agree_with_brute_force)
      * is aimed at a point of the scene. */
     check_scene cs;
     const accel_items *items = check_scene_random(&cs, 19, 300, 300, 2);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    rng g;
-    rng_seed(&g, 19, 3);
-    int hits[4] = {0};
-    for (int k = 0; k < 600; k++) {
-        vec3 p = check_point(&g, 2), d = check_point(&g, 1);
-        /* Directions scaled below 2^-60 and above 2^60 (t scales inversely). */
-        hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-70)}, 0, INFINITY, "tiny d", k);
-        hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p70)}, 0, INFINITY, "huge d", k);
-        /* Scaled beyond float altogether: 1/d overflows float (2^140), or is
-         * below its normal numbers (2^-140). */
-        hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-140)}, 0, INFINITY, "d 2^-140", k);
-        hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p140)}, 0, INFINITY, "d 2^140", k);
-        /* One component tiny, the others ordinary. */
-        vec3 e = d;
-        e.y = 1e-30 * (k % 2 ? 1 : -1);
-        hits[2] += agree_ray(&fast, &slow, (ray){v3_sub(p, e), e}, 1e-9, INFINITY, "tiny d.y", k);
-        /* t_min < 0: hits behind the origin count too. */
-        hits[3] += agree_ray(&fast, &slow, (ray){p, d}, -3, 0.5, "t_min < 0", k);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        rng g;
+        rng_seed(&g, 19, 3);
+        int hits[4] = {0};
+        for (int k = 0; k < 600; k++) {
+            vec3 p = check_point(&g, 2), d = check_point(&g, 1);
+            /* Directions scaled below 2^-60 and above 2^60 (t scales inversely). */
+            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-70)}, 0, INFINITY, "tiny d", k);
+            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p70)}, 0, INFINITY, "huge d", k);
+            /* Scaled beyond float altogether: 1/d overflows float (2^140), or is
+             * below its normal numbers (2^-140). */
+            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-140)}, 0, INFINITY, "d 2^-140", k);
+            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p140)}, 0, INFINITY, "d 2^140", k);
+            /* One component tiny, the others ordinary. */
+            vec3 e = d;
+            e.y = 1e-30 * (k % 2 ? 1 : -1);
+            hits[2] += agree_ray(&fast, &slow, (ray){v3_sub(p, e), e}, 1e-9, INFINITY, "tiny d.y", k);
+            /* t_min < 0: hits behind the origin count too. */
+            hits[3] += agree_ray(&fast, &slow, (ray){p, d}, -3, 0.5, "t_min < 0", k);
+        }
+        for (int i = 0; i < 4; i++)
+            cr_assert_gt(hits[i], 10, "kind %d: %d hits", i, hits[i]);
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    for (int i = 0; i < 4; i++)
-        cr_assert_gt(hits[i], 10, "kind %d: %d hits", i, hits[i]);
-    accel_free(&fast);
-    accel_free(&slow);
     check_scene_free(&cs);
 }
 
@@ -889,21 +950,23 @@ Test(bvh, origins_beyond_the_float_test_agree_with_brute_force)
      * all rounding, and its "hits" lie outside the items' own boxes. */
     check_scene cs;
     const accel_items *items = scaled_scene(&cs, 29, 300, 300, 0x1p58);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    rng g;
-    rng_seed(&g, 29, 3);
-    int hits = 0;
-    for (int k = 0; k < 1000; k++) {
-        vec3 p = v3_scale(check_point(&g, 2), 0x1p58), d = check_point(&g, 1);
-        vec3 far = v3_sub(p, v3_scale(d, 0x1p62 / sqrt(v3_length2(d))));
-        hits += agree_ray(&fast, &slow, (ray){far, d}, 1e-9, INFINITY, "far origin", k);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        rng g;
+        rng_seed(&g, 29, 3);
+        int hits = 0;
+        for (int k = 0; k < 1000; k++) {
+            vec3 p = v3_scale(check_point(&g, 2), 0x1p58), d = check_point(&g, 1);
+            vec3 far = v3_sub(p, v3_scale(d, 0x1p62 / sqrt(v3_length2(d))));
+            hits += agree_ray(&fast, &slow, (ray){far, d}, 1e-9, INFINITY, "far origin", k);
+        }
+        cr_assert_gt(hits, 100);
+        cr_assert_gt(check_against_brute(TREES[tree], items, 29, 1000), 100);
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    cr_assert_gt(hits, 100);
-    cr_assert_gt(check_against_brute(&bvh_method, items, 29, 1000), 100);
-    accel_free(&fast);
-    accel_free(&slow);
     check_scene_free(&cs);
 }
 
@@ -918,21 +981,23 @@ Test(bvh, tiny_scenes_agree_with_brute_force)
     for (int s = 0; s < 2; s++) {
         check_scene cs;
         const accel_items *items = scaled_scene(&cs, 23 + (uint64_t)s, 200, 200, scales[s]);
-        accel fast, slow;
-        cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-        rng g;
-        rng_seed(&g, 23, 4);
-        int hits = 0;
-        for (int k = 0; k < 1500; k++) {
-            vec3 o = v3_scale(check_point(&g, 3), scales[s]), p = v3_scale(check_point(&g, 2), scales[s]);
-            vec3 d = v3_sub(p, o);
-            double len = lengths[k % 3] / sqrt(v3_length2(d));
-            hits += agree_ray(&fast, &slow, (ray){o, v3_scale(d, len)}, 0, INFINITY, "tiny", k);
+        for (int tree = 0; tree < NTREES; tree++) {
+            accel fast, slow;
+            cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+            cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+            rng g;
+            rng_seed(&g, 23, 4);
+            int hits = 0;
+            for (int k = 0; k < 1500; k++) {
+                vec3 o = v3_scale(check_point(&g, 3), scales[s]), p = v3_scale(check_point(&g, 2), scales[s]);
+                vec3 d = v3_sub(p, o);
+                double len = lengths[k % 3] / sqrt(v3_length2(d));
+                hits += agree_ray(&fast, &slow, (ray){o, v3_scale(d, len)}, 0, INFINITY, "tiny", k);
+            }
+            cr_assert_gt(hits, 100, "scale %a: %d hits", scales[s], hits);
+            accel_free(&fast);
+            accel_free(&slow);
         }
-        cr_assert_gt(hits, 100, "scale %a: %d hits", scales[s], hits);
-        accel_free(&fast);
-        accel_free(&slow);
         check_scene_free(&cs);
     }
 }
@@ -987,21 +1052,23 @@ Test(bvh, grazing_rays_keep_their_hits)
         check_boxes bs;
         const accel_items *items = check_boxes_make(&bs, solids, 8, true);
         bvh_params p = params(1, 16, 1, 2);
-        accel_method m = bvh_method;
-        m.params = &p;
-        accel fast, slow;
-        cr_assert_eq(accel_build(&m, items, &fast), 0);
-        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-        for (int k = 0; k < 200; k++) {
-            double t0 = check_uniform(&g, 0.1, 10);
-            ray r = grazing_ray(&g, solids[rng_u32(&g) % 8], t0 / sqrt(1 + k % 5));
-            hits += agree_ray(&fast, &slow, r, 1e-9, INFINITY, "grazing", scene * 1000 + k);
-            /* The same line, the box now behind the origin. */
-            ray back = {v3_add(r.o, v3_scale(r.d, 3 * t0)), r.d};
-            hits += agree_ray(&fast, &slow, back, -4 * t0, INFINITY, "grazing behind", scene * 1000 + k);
+        for (int tree = 0; tree < NTREES; tree++) {
+            accel_method m = *TREES[tree];
+            m.params = &p;
+            accel fast, slow;
+            cr_assert_eq(accel_build(&m, items, &fast), 0);
+            cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+            for (int k = 0; k < 200; k++) {
+                double t0 = check_uniform(&g, 0.1, 10);
+                ray r = grazing_ray(&g, solids[rng_u32(&g) % 8], t0 / sqrt(1 + k % 5));
+                hits += agree_ray(&fast, &slow, r, 1e-9, INFINITY, "grazing", scene * 1000 + k);
+                /* The same line, the box now behind the origin. */
+                ray back = {v3_add(r.o, v3_scale(r.d, 3 * t0)), r.d};
+                hits += agree_ray(&fast, &slow, back, -4 * t0, INFINITY, "grazing behind", scene * 1000 + k);
+            }
+            accel_free(&fast);
+            accel_free(&slow);
         }
-        accel_free(&fast);
-        accel_free(&slow);
     }
     cr_assert_gt(hits, 10000);
 }
@@ -1036,9 +1103,10 @@ Test(bvh, ties_on_shared_faces_go_to_the_lower_item)
     check_boxes bs;
     const accel_items *items = check_boxes_make(&bs, solids, 64, true);
     accel fast, slow;
-    for (int leaf = 1; leaf <= 4; leaf += 3) {
+    for (int run = 0; run < 2 * NTREES; run++) {
+        int leaf = run % 2 ? 4 : 1;
         bvh_params p = params(leaf, 16, 1, 2);
-        accel_method m = bvh_method;
+        accel_method m = *TREES[run / 2];
         m.params = &p;
         cr_assert_eq(accel_build(&m, items, &fast), 0);
         cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
@@ -1059,7 +1127,7 @@ Test(bvh, ties_on_shared_faces_go_to_the_lower_item)
                     inside = i;
             ties += inside >= 0 && h.prim != inside;
         }
-        cr_assert_gt(ties, 500, "only %d rays decided by a tie", ties);
+        cr_assert_gt(ties, 500, "%s: only %d rays decided by a tie", m.name, ties);
         accel_free(&fast);
         accel_free(&slow);
     }
@@ -1086,14 +1154,16 @@ Test(bvh, distances_below_float_normal_range_keep_their_hits)
                                 0x1.2a4e31748p-107, 0x1.41a6d8d3p-107)};
     check_boxes bs;
     const accel_items *items = check_boxes_make(&bs, solids, 1, true);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    ray r = {v3(-0x1.ae6bb10ab3c66p-89, -0x1.8ce0e72d0c807p-91, 0x1.02bae67c8p-107),
-             v3(0x1.f2ea5ecd78bd9p+41, 0x1.cc0a4e333461ap+39, 0)};
-    cr_assert(agree_ray(&fast, &slow, r, 0, INFINITY, "subnormal t", 0));
-    accel_free(&fast);
-    accel_free(&slow);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        ray r = {v3(-0x1.ae6bb10ab3c66p-89, -0x1.8ce0e72d0c807p-91, 0x1.02bae67c8p-107),
+                 v3(0x1.f2ea5ecd78bd9p+41, 0x1.cc0a4e333461ap+39, 0)};
+        cr_assert(agree_ray(&fast, &slow, r, 0, INFINITY, "subnormal t", 0));
+        accel_free(&fast);
+        accel_free(&slow);
+    }
 }
 
 /* The same hazard searched for as it was first found: boxes 2^-107
@@ -1116,25 +1186,27 @@ Test(bvh, tiny_scenes_seen_by_long_rays_keep_their_hits)
     }
     check_boxes bs;
     const accel_items *items = check_boxes_make(&bs, solids, 16, true);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    int hits = 0;
-    for (int k = 0; k < 100000; k++) {
-        aabb b = solids[rng_u32(&g) % 16];
-        /* a point of (or just beside) the box, and an origin 2^-90 before it */
-        vec3 p = v3(b.lo.x + (b.hi.x - b.lo.x) * (1.2 * rng_uniform(&g) - 0.1),
-                    b.lo.y + (b.hi.y - b.lo.y) * (1.2 * rng_uniform(&g) - 0.1),
-                    b.lo.z + (b.hi.z - b.lo.z) * (1.2 * rng_uniform(&g) - 0.1));
-        vec3 dir = v3_normalize(v3(rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5));
-        if (k % 3 == 0)
-            dir.z = 0; /* a zero component, as in the case above */
-        ray r = {v3_sub(p, v3_scale(dir, 0x1p-90)), v3_scale(dir, 0x1p41)};
-        hits += agree_ray(&fast, &slow, r, 0, INFINITY, "tiny scene", k);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        int hits = 0;
+        for (int k = 0; k < 100000; k++) {
+            aabb b = solids[rng_u32(&g) % 16];
+            /* a point of (or just beside) the box, and an origin 2^-90 before it */
+            vec3 p = v3(b.lo.x + (b.hi.x - b.lo.x) * (1.2 * rng_uniform(&g) - 0.1),
+                        b.lo.y + (b.hi.y - b.lo.y) * (1.2 * rng_uniform(&g) - 0.1),
+                        b.lo.z + (b.hi.z - b.lo.z) * (1.2 * rng_uniform(&g) - 0.1));
+            vec3 dir = v3_normalize(v3(rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5));
+            if (k % 3 == 0)
+                dir.z = 0; /* a zero component, as in the case above */
+            ray r = {v3_sub(p, v3_scale(dir, 0x1p-90)), v3_scale(dir, 0x1p41)};
+            hits += agree_ray(&fast, &slow, r, 0, INFINITY, "tiny scene", k);
+        }
+        cr_assert_gt(hits, 10000, "the rays were aimed at the boxes: %d hits", hits);
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    cr_assert_gt(hits, 10000, "the rays were aimed at the boxes: %d hits", hits);
-    accel_free(&fast);
-    accel_free(&slow);
 }
 
 /* ---------------------------------------------------------------- traversal order and counters */
@@ -1153,53 +1225,119 @@ Test(bvh, nearer_child_first_finds_the_hit_in_the_first_leaf)
     /* Along +x from x = -10: sphere 0 at t = 10 - 0.4 = 9.6.  The nearest
      * leaf is searched first (its items are spheres 0 .. k-1, k <= 4); every
      * other box begins at x >= 0.6, beyond the hit, and is pruned without a
-     * visit: tests <= max leaf, steps = the nodes on the way down + the leaf. */
+     * visit: tests <= max leaf, steps = the nodes on the way down + the leaf.
+     * Every node on the way has all its children on the ray: the binary
+     * tree orders two at each, the wide one (mostly) sorts four. */
     check_scene cs;
     const accel_items *items = row(&cs);
-    accel a;
-    cr_assert_eq(accel_build(&bvh_method, items, &a), 0);
-    int depth = a.info.depth;
-    cr_assert_geq(depth, 3, "1000 items in leaves of 4 make a deeper tree");
-    stats st;
-    memset(&st, 0, sizeof st);
-    hit h;
-    cr_assert(accel_nearest(&a, make_ray(v3(-10, 0, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(h.prim, 0);
-    cr_assert_float_eq(h.t, 9.6, EPS);
-    cr_assert_eq(st.c[ST_QUERIES], 1);
-    cr_assert(st.c[ST_ISECT_TESTS] >= 1 && st.c[ST_ISECT_TESTS] <= 4, "%llu tests",
-              (unsigned long long)st.c[ST_ISECT_TESTS]);
-    cr_assert(st.c[ST_TRAVERSAL_STEPS] >= 2 && st.c[ST_TRAVERSAL_STEPS] <= (uint64_t)depth + 1, "%llu steps, depth %d",
-              (unsigned long long)st.c[ST_TRAVERSAL_STEPS], depth);
+    for (int tree = 0; tree < NTREES; tree++) {
+        const char *name = TREES[tree]->name;
+        accel a;
+        cr_assert_eq(accel_build(TREES[tree], items, &a), 0);
+        int depth = a.info.depth;
+        cr_assert_geq(depth, 3, "1000 items in leaves of 4 make a deeper tree");
+        stats st;
+        memset(&st, 0, sizeof st);
+        hit h;
+        cr_assert(accel_nearest(&a, make_ray(v3(-10, 0, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(h.prim, 0);
+        cr_assert_float_eq(h.t, 9.6, EPS);
+        cr_assert_eq(st.c[ST_QUERIES], 1);
+        cr_assert(st.c[ST_ISECT_TESTS] >= 1 && st.c[ST_ISECT_TESTS] <= 4, "%s: %llu tests", name,
+                  (unsigned long long)st.c[ST_ISECT_TESTS]);
+        cr_assert(st.c[ST_TRAVERSAL_STEPS] >= 2 && st.c[ST_TRAVERSAL_STEPS] <= (uint64_t)depth + 1,
+                  "%s: %llu steps, depth %d", name, (unsigned long long)st.c[ST_TRAVERSAL_STEPS], depth);
 
-    /* The other way, from x = 1010 with d.y = -0: sphere 999 at t = 10.6.
-     * Searching children in their stored order would test all 1000. */
-    memset(&st, 0, sizeof st);
-    cr_assert(accel_nearest(&a, make_ray(v3(1010, 0, 0), v3(-1, -0.0, 0)), 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(h.prim, 999);
-    cr_assert_float_eq(h.t, 10.6, EPS);
-    cr_assert(st.c[ST_ISECT_TESTS] >= 1 && st.c[ST_ISECT_TESTS] <= 4, "%llu tests",
-              (unsigned long long)st.c[ST_ISECT_TESTS]);
-    cr_assert_leq(st.c[ST_TRAVERSAL_STEPS], (uint64_t)depth + 1);
+        /* The other way, from x = 1010 with d.y = -0: sphere 999 at t = 10.6.
+         * Searching children in their stored order would test all 1000. */
+        memset(&st, 0, sizeof st);
+        cr_assert(accel_nearest(&a, make_ray(v3(1010, 0, 0), v3(-1, -0.0, 0)), 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(h.prim, 999);
+        cr_assert_float_eq(h.t, 10.6, EPS);
+        cr_assert(st.c[ST_ISECT_TESTS] >= 1 && st.c[ST_ISECT_TESTS] <= 4, "%s: %llu tests", name,
+                  (unsigned long long)st.c[ST_ISECT_TESTS]);
+        cr_assert_leq(st.c[ST_TRAVERSAL_STEPS], (uint64_t)depth + 1, "%s", name);
 
-    /* Starting inside sphere 500, along +x: out through its far side at
-     * t = 0.4; sphere 501 begins at t = 0.6.  Only the leaf holding 500 is
-     * tested. */
-    memset(&st, 0, sizeof st);
-    cr_assert(accel_nearest(&a, make_ray(v3(500, 0, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(h.prim, 500);
-    cr_assert_float_eq(h.t, 0.4, EPS);
-    cr_assert_leq(st.c[ST_ISECT_TESTS], 4);
+        /* Starting inside sphere 500, along +x: out through its far side at
+         * t = 0.4; sphere 501 begins at t = 0.6.  Only the leaf holding 500
+         * is tested. */
+        memset(&st, 0, sizeof st);
+        cr_assert(accel_nearest(&a, make_ray(v3(500, 0, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(h.prim, 500);
+        cr_assert_float_eq(h.t, 0.4, EPS);
+        cr_assert_leq(st.c[ST_ISECT_TESTS], 4, "%s", name);
 
-    /* Along +x, t_max 5: every box begins beyond it; only the root is
-     * visited and nothing tested.  Beside the row: the same. */
-    memset(&st, 0, sizeof st);
-    cr_assert_not(accel_nearest(&a, make_ray(v3(-10, 0, 0), v3(1, 0, 0)), 1e-9, 5, &h, &st));
-    cr_assert_not(accel_nearest(&a, make_ray(v3(-10, 3, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(st.c[ST_QUERIES], 2);
-    cr_assert_eq(st.c[ST_TRAVERSAL_STEPS], 2);
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
-    accel_free(&a);
+        /* Along +x, t_max 5: every box begins beyond it; at most the root
+         * is opened (the binary walk tests its box first, the wide one
+         * opens it to test its children's), and nothing tested.  Beside the
+         * row: the same. */
+        memset(&st, 0, sizeof st);
+        cr_assert_not(accel_nearest(&a, make_ray(v3(-10, 0, 0), v3(1, 0, 0)), 1e-9, 5, &h, &st));
+        cr_assert_not(accel_nearest(&a, make_ray(v3(-10, 3, 0), v3(1, 0, 0)), 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(st.c[ST_QUERIES], 2);
+        cr_assert_leq(st.c[ST_TRAVERSAL_STEPS], 2, "%s", name);
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
+        accel_free(&a);
+    }
+    check_scene_free(&cs);
+}
+
+/* A square of 32 x 32 spheres of radius 0.4 at (i, j, 0), i, j = 0 .. 31:
+ * the SAH cuts it alternately across x and across y, so a node's two
+ * children (and the 4-wide node's four, two by two) lie side by side, and
+ * a ray along a row or a column meets two of them at nearly every node. */
+static const accel_items *square(check_scene *cs)
+{
+    check_scene_init(cs);
+    for (int j = 0; j < 32; j++)
+        for (int i = 0; i < 32; i++)
+            check_scene_add_sphere(cs, v3(i, j, 0), 0.4);
+    return check_scene_items(cs);
+}
+
+Test(bvh, nearer_child_first_prunes_the_farther_child_at_every_level)
+{
+    /* Along each row and each column, both ways, from 10 outside the
+     * square: the first sphere is met at t = 9.6, and every box that holds
+     * no sphere of the first column (row) the ray meets begins at t >= 10.6.
+     * Opening the nearer child first at every node, the walk goes straight
+     * down to the leaf of that sphere (at most 4 tests) and prunes all the
+     * rest; opening the farther one first at any node searches the far
+     * half first, finds a hit there and only then the near one: more leaves,
+     * more tests, for nearly every ray. */
+    check_scene cs;
+    const accel_items *items = square(&cs);
+    for (int tree = 0; tree < NTREES; tree++) {
+        const char *name = TREES[tree]->name;
+        accel a;
+        cr_assert_eq(accel_build(TREES[tree], items, &a), 0);
+        int depth = a.info.depth;
+        stats total;
+        memset(&total, 0, sizeof total);
+        for (int k = 0; k < 4 * 32; k++) {
+            int line = k % 32, way = k / 32; /* +x, -x, +y, -y */
+            double from = way % 2 ? 41 : -10, dir = way % 2 ? -1 : 1;
+            ray r = way < 2 ? make_ray(v3(from, line, 0), v3(dir, 0, 0)) : make_ray(v3(line, from, 0), v3(0, dir, 0));
+            int first = way % 2 ? 31 : 0; /* the first sphere met: its column (row) */
+            int expect = way < 2 ? line * 32 + first : first * 32 + line;
+            stats st;
+            memset(&st, 0, sizeof st);
+            hit h;
+            cr_assert(accel_nearest(&a, r, 1e-9, INFINITY, &h, &st), "%s, ray %d misses", name, k);
+            cr_assert(h.prim == expect && fabs(h.t - 9.6) < EPS, "%s, ray %d: sphere %d at %g, expected %d at 9.6",
+                      name, k, h.prim, h.t, expect);
+            cr_assert_leq(st.c[ST_ISECT_TESTS], 4, "%s, ray %d (%s from %g): %llu tests, the first leaf holds the hit",
+                          name, k, way < 2 ? "along x" : "along y", from, (unsigned long long)st.c[ST_ISECT_TESTS]);
+            cr_assert_leq(st.c[ST_TRAVERSAL_STEPS], (uint64_t)depth + 1, "%s, ray %d: %llu steps, depth %d", name, k,
+                          (unsigned long long)st.c[ST_TRAVERSAL_STEPS], depth);
+            for (int c = 0; c < ST_COUNT; c++)
+                total.c[c] += st.c[c];
+        }
+        /* About one leaf a ray, one node a level. */
+        cr_assert_leq(total.c[ST_ISECT_TESTS], 4 * 128, "%s", name);
+        accel_free(&a);
+    }
+    check_scene_free(&cs);
 }
 
 Test(bvh, diagonal_rays_along_the_row_test_few_items)
@@ -1209,25 +1347,28 @@ Test(bvh, diagonal_rays_along_the_row_test_few_items)
      * searched before every remaining box begins beyond the hit. */
     check_scene cs;
     const accel_items *items = row(&cs);
-    accel fast, slow;
-    cr_assert_eq(accel_build(&bvh_method, items, &fast), 0);
-    cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
-    stats st;
-    memset(&st, 0, sizeof st);
-    int n = 0;
-    for (int k = 0; k < 50; k++) {
-        double y = 0.3 * (k % 5) / 5, z = 0.3 * (k % 7) / 7;
-        ray r = k % 2 ? make_ray(v3(-3, y, z), v3(1, 1e-4 * k, -1e-4 * k)) : make_ray(v3(1003, y, z), v3(-1, 0, 1e-4));
-        cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "row", k));
-        hit h;
-        cr_assert(accel_nearest(&fast, r, 1e-9, INFINITY, &h, &st));
-        n++;
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel fast, slow;
+        cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
+        cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
+        stats st;
+        memset(&st, 0, sizeof st);
+        int n = 0;
+        for (int k = 0; k < 50; k++) {
+            double y = 0.3 * (k % 5) / 5, z = 0.3 * (k % 7) / 7;
+            ray r = k % 2 ? make_ray(v3(-3, y, z), v3(1, 1e-4 * k, -1e-4 * k))
+                          : make_ray(v3(1003, y, z), v3(-1, 0, 1e-4));
+            cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "row", k));
+            hit h;
+            cr_assert(accel_nearest(&fast, r, 1e-9, INFINITY, &h, &st));
+            n++;
+        }
+        cr_assert_eq(st.c[ST_QUERIES], (uint64_t)n);
+        cr_assert_leq(st.c[ST_ISECT_TESTS], 10 * (uint64_t)n, "%llu tests for %d rays",
+                      (unsigned long long)st.c[ST_ISECT_TESTS], n);
+        accel_free(&fast);
+        accel_free(&slow);
     }
-    cr_assert_eq(st.c[ST_QUERIES], (uint64_t)n);
-    cr_assert_leq(st.c[ST_ISECT_TESTS], 10 * (uint64_t)n, "%llu tests for %d rays",
-                  (unsigned long long)st.c[ST_ISECT_TESTS], n);
-    accel_free(&fast);
-    accel_free(&slow);
 }
 
 Test(bvh, shadow_ray_stops_at_its_first_hit)
@@ -1242,34 +1383,36 @@ Test(bvh, shadow_ray_stops_at_its_first_hit)
     for (int i = 0; i < 200; i++)
         check_scene_add_sphere(&cs, v3(0.01 * i, 0, 0), 10);
     const accel_items *items = check_scene_items(&cs);
-    accel a;
-    cr_assert_eq(accel_build(&bvh_method, items, &a), 0);
-    ray r = make_ray(v3(0, 0, 0), v3(0, 1, 0));
-    stats st;
-    memset(&st, 0, sizeof st);
-    hit h;
-    cr_assert(accel_nearest(&a, r, 1e-9, INFINITY, &h, &st));
-    cr_assert_eq(h.prim, 199);
-    cr_assert_float_eq(h.t, sqrt(100 - 1.99 * 1.99), 1e-9);
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 200);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel a;
+        cr_assert_eq(accel_build(TREES[tree], items, &a), 0);
+        ray r = make_ray(v3(0, 0, 0), v3(0, 1, 0));
+        stats st;
+        memset(&st, 0, sizeof st);
+        hit h;
+        cr_assert(accel_nearest(&a, r, 1e-9, INFINITY, &h, &st));
+        cr_assert_eq(h.prim, 199);
+        cr_assert_float_eq(h.t, sqrt(100 - 1.99 * 1.99), 1e-9);
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 200);
 
-    memset(&st, 0, sizeof st);
-    cr_assert(accel_any(&a, r, 1e-9, INFINITY, &st));
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 1);
-    cr_assert_eq(st.c[ST_QUERIES], 1);
-    cr_assert_geq(st.c[ST_TRAVERSAL_STEPS], 2); /* the root and a leaf at least */
+        memset(&st, 0, sizeof st);
+        cr_assert(accel_any(&a, r, 1e-9, INFINITY, &st));
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 1, "%s", TREES[tree]->name);
+        cr_assert_eq(st.c[ST_QUERIES], 1);
+        cr_assert_geq(st.c[ST_TRAVERSAL_STEPS], 2); /* the root and a leaf at least */
 
-    /* Ending at t = 5, before every exit (> 9.8): nothing is hit, and every
-     * item had to be asked. */
-    memset(&st, 0, sizeof st);
-    cr_assert_not(accel_any(&a, r, 1e-9, 5, &st));
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 200);
-    /* From far beside them: no box is met, nothing is tested. */
-    memset(&st, 0, sizeof st);
-    cr_assert_not(accel_any(&a, make_ray(v3(0, 50, 0), v3(1, 0, 0)), 1e-9, INFINITY, &st));
-    cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
-    cr_assert_eq(st.c[ST_TRAVERSAL_STEPS], 1);
-    accel_free(&a);
+        /* Ending at t = 5, before every exit (> 9.8): nothing is hit, and every
+         * item had to be asked. */
+        memset(&st, 0, sizeof st);
+        cr_assert_not(accel_any(&a, r, 1e-9, 5, &st));
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 200);
+        /* From far beside them: no box is met, nothing is tested. */
+        memset(&st, 0, sizeof st);
+        cr_assert_not(accel_any(&a, make_ray(v3(0, 50, 0), v3(1, 0, 0)), 1e-9, INFINITY, &st));
+        cr_assert_eq(st.c[ST_ISECT_TESTS], 0);
+        cr_assert_leq(st.c[ST_TRAVERSAL_STEPS], 1); /* the root opened (wide) or not even that (binary) */
+        accel_free(&a);
+    }
     check_scene_free(&cs);
 }
 
@@ -1278,21 +1421,23 @@ Test(bvh, shadow_ray_ends_at_t_max)
     /* The row: along +x from x = -10 sphere 0 is met at t = 9.6. */
     check_scene cs;
     const accel_items *items = row(&cs);
-    accel a;
-    cr_assert_eq(accel_build(&bvh_method, items, &a), 0);
-    stats st;
-    memset(&st, 0, sizeof st);
-    ray r = make_ray(v3(-10, 0, 0), v3(1, 0, 0));
-    cr_assert_not(accel_any(&a, r, 1e-9, 9.5, &st));
-    cr_assert(accel_any(&a, r, 1e-9, 9.7, &st));
-    /* From the centre of sphere 3 along -x: out of it at x = 2.6 (t = 0.4),
-     * into sphere 2 at x = 2.4 (t = 0.6); (0.45, 0.55) lies in the gap. */
-    ray back = make_ray(v3(3, 0, 0), v3(-1, 0, 0));
-    cr_assert(accel_any(&a, back, 1e-9, 0.5, &st));
-    cr_assert_not(accel_any(&a, back, 0.45, 0.55, &st));
-    cr_assert(accel_any(&a, back, 0.45, 0.65, &st));
-    cr_assert_eq(st.c[ST_QUERIES], 5);
-    accel_free(&a);
+    for (int tree = 0; tree < NTREES; tree++) {
+        accel a;
+        cr_assert_eq(accel_build(TREES[tree], items, &a), 0);
+        stats st;
+        memset(&st, 0, sizeof st);
+        ray r = make_ray(v3(-10, 0, 0), v3(1, 0, 0));
+        cr_assert_not(accel_any(&a, r, 1e-9, 9.5, &st));
+        cr_assert(accel_any(&a, r, 1e-9, 9.7, &st));
+        /* From the centre of sphere 3 along -x: out of it at x = 2.6 (t = 0.4),
+         * into sphere 2 at x = 2.4 (t = 0.6); (0.45, 0.55) lies in the gap. */
+        ray back = make_ray(v3(3, 0, 0), v3(-1, 0, 0));
+        cr_assert(accel_any(&a, back, 1e-9, 0.5, &st));
+        cr_assert_not(accel_any(&a, back, 0.45, 0.55, &st));
+        cr_assert(accel_any(&a, back, 0.45, 0.65, &st));
+        cr_assert_eq(st.c[ST_QUERIES], 5);
+        accel_free(&a);
+    }
     check_scene_free(&cs);
 }
 
@@ -1304,42 +1449,74 @@ Test(bvh, options_write_the_defaults_and_their_ranges)
     bvh_params p;
     memset(&p, 0x55, sizeof p);
     int n = bvh_add_options(table, 1, &p);
-    cr_assert_eq(n, 4);
+    cr_assert_eq(n, 5);
     bvh_params d = bvh_default_params();
-    cr_assert(p.max_leaf == d.max_leaf && p.bins == d.bins && p.cost_traversal == d.cost_traversal &&
-              p.cost_intersect == d.cost_intersect);
-    cr_assert_str_eq(table[1].name, "bvh-leaf");
-    cr_assert_eq(table[1].type, OPT_INT);
-    cr_assert_eq(table[1].dest, &p.max_leaf);
-    cr_assert(table[1].min == 1 && table[1].max == BVH_MAX_LEAF && BVH_MAX_LEAF == 15);
-    cr_assert_str_eq(table[2].name, "bvh-bins");
+    cr_assert(p.layout == d.layout && p.max_leaf == d.max_leaf && p.bins == d.bins &&
+              p.cost_traversal == d.cost_traversal && p.cost_intersect == d.cost_intersect);
+    cr_assert_str_eq(table[1].name, "bvh");
+    cr_assert_eq(table[1].type, OPT_CHOICE);
+    cr_assert_eq(table[1].dest, &p.layout);
+    cr_assert_str_eq(table[1].choices[BVH_BINARY], "binary");
+    cr_assert_str_eq(table[1].choices[BVH_WIDE], "wide");
+    cr_assert_null(table[1].choices[2]);
+    cr_assert_str_eq(table[2].name, "bvh-leaf");
     cr_assert_eq(table[2].type, OPT_INT);
-    cr_assert_eq(table[2].dest, &p.bins);
-    cr_assert(table[2].min == 2 && table[2].max == BVH_MAX_BINS && BVH_MAX_BINS == 64);
-    cr_assert_str_eq(table[3].name, "bvh-ci");
-    cr_assert_eq(table[3].type, OPT_DOUBLE);
-    cr_assert_eq(table[3].dest, &p.cost_intersect);
-    cr_assert(table[3].min > 0 && table[3].max >= 100);
+    cr_assert_eq(table[2].dest, &p.max_leaf);
+    cr_assert(table[2].min == 1 && table[2].max == BVH_MAX_LEAF && BVH_MAX_LEAF == 15);
+    cr_assert_str_eq(table[3].name, "bvh-bins");
+    cr_assert_eq(table[3].type, OPT_INT);
+    cr_assert_eq(table[3].dest, &p.bins);
+    cr_assert(table[3].min == 2 && table[3].max == BVH_MAX_BINS && BVH_MAX_BINS == 64);
+    cr_assert_str_eq(table[4].name, "bvh-ci");
+    cr_assert_eq(table[4].type, OPT_DOUBLE);
+    cr_assert_eq(table[4].dest, &p.cost_intersect);
+    cr_assert(table[4].min > 0 && table[4].max >= 100);
 }
 
 Test(bvh, options_parse)
 {
-    cli_option table[4];
+    cli_option table[5];
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
-    char *argv[] = {"09_bvh", "--bvh-leaf", "15", "--bvh-bins=2", "--bvh-ci", "0.5", NULL};
+    char *argv[] = {"09_bvh", "--bvh-leaf", "15", "--bvh-bins=2", "--bvh-ci", "0.5", "--bvh", "binary", NULL};
     cli_program prog = {"09_bvh", "test", "scene.nff"};
     cli_common common;
-    cli_parse(6, argv, &prog, table, n, &common);
+    cli_parse(8, argv, &prog, table, n, &common);
     cr_assert_eq(p.max_leaf, 15);
     cr_assert_eq(p.bins, 2);
     cr_assert_eq(p.cost_intersect, 0.5);
     cr_assert_eq(p.cost_traversal, 1);
+    cr_assert_eq(p.layout, BVH_BINARY);
+}
+
+Test(bvh, the_tree_bvh_picks_is_the_one_built)
+{
+    /* --bvh binary and wide build bvh.c's and wide.c's tree (their shapes
+     * say which); params NULL, the default, is the wide one. */
+    check_scene cs;
+    const accel_items *items = check_scene_random(&cs, 5, 100, 100, 2);
+    const char *shapes[] = {"of 2 children", "of 4 children"};
+    for (int layout = BVH_BINARY; layout <= BVH_WIDE + 1; layout++) {
+        bvh_params p = bvh_default_params();
+        p.layout = layout > BVH_WIDE ? BVH_WIDE : layout;
+        accel_method m = bvh_method;
+        m.params = layout > BVH_WIDE ? NULL : &p;
+        accel a;
+        cr_assert_eq(accel_build(&m, items, &a), 0);
+        cr_assert_not_null(strstr(a.info.shape, shapes[p.layout]), "--bvh %d: %s", layout, a.info.shape);
+        accel solo;
+        cr_assert_eq(accel_build(TREES[p.layout], items, &solo), 0);
+        cr_assert(a.info.nodes == solo.info.nodes && a.info.leaves == solo.info.leaves &&
+                  a.info.cost == solo.info.cost);
+        accel_free(&solo);
+        accel_free(&a);
+    }
+    check_scene_free(&cs);
 }
 
 Test(bvh, option_out_of_range_is_a_usage_error, .exit_code = 2)
 {
-    cli_option table[4];
+    cli_option table[5];
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
     char *argv[] = {"09_bvh", "--bvh-leaf", "16", NULL};
@@ -1350,7 +1527,7 @@ Test(bvh, option_out_of_range_is_a_usage_error, .exit_code = 2)
 
 Test(bvh, too_many_bins_is_a_usage_error, .exit_code = 2)
 {
-    cli_option table[4];
+    cli_option table[5];
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
     char *argv[] = {"09_bvh", "--bvh-bins=65", NULL};

@@ -3,7 +3,9 @@
  * Complexity: ★★★☆
  * Shows:      stage 08's renderer with a binned-SAH bounding volume
  *             hierarchy (nearer child first, any-hit early exit for shadow
- *             rays) beside stage 08's grids; the same image, far fewer tests
+ *             rays) beside stage 08's grids; the same image, far fewer tests;
+ *             --bvh binary walks the lesson's binary tree, --bvh wide (the
+ *             default) the same tree made fast
  */
 #include "08_grid/accelerated.h"
 #include "08_grid/grid.h"

@@ -2,7 +2,9 @@
  *
  * Teaches:   a split is worth what the SAH says it costs; binning the
  *            centroids makes finding a good one linear in the items
- * Slides:    "Bounding Volume Hierarchies" (the surface area heuristic)
+ * Slides:    "Bounding Volume Hierarchies" (its open problem: how to arrange
+ *            the bounding volumes); the surface area heuristic that answers
+ *            it is not in the lecture
  * Builds on: common/accel.h (items and their padded boxes)
  * New:       bvh_sah_cost(), bvh_binary_build()
  *

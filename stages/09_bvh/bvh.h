@@ -1,28 +1,40 @@
-/* bvh.h · bounding volume hierarchies: the surface area heuristic and
- * ordered traversal (stage 09)
+/* bvh.h · bounding volume hierarchies: the surface area heuristic, the
+ * nearer child first, and the same tree made fast (stage 09)
  *
  * A BVH sorts the items (common/accel.h) into a tree of boxes: every node's
  * box holds the boxes of everything below it, so a ray that misses a node
- * skips all of it.  The lesson has two files, read in this order:
+ * skips all of it (the slides "Bounding Volumes" and "Bounding Volume
+ * Hierarchies").  The stage has two lessons, read in this order:
  *
- *   sah.c   the build: a binary tree whose splits are chosen by the surface
- *           area heuristic, binned as in Wald, "On fast construction of
- *           SAH-based bounding volume hierarchies", 2007
- *   bvh.c   the tree the rays walk: the binary tree collapsed to four
- *           children per node (Wald, Benthin, Boulos, "Getting rid of
- *           packets", 2008; Dammertz, Hanika, Keller, "Shallow bounding
- *           volume hierarchies for fast SIMD ray tracing of incoherent
- *           rays", 2008), its boxes in float rounded outward, four slab
- *           tests at once, the nearer child first, and the accel_method
+ *   the lecture's BVH, written to be read (the exercise is here)
+ *     sah.c    the build: a binary tree whose splits are chosen by the
+ *              surface area heuristic, binned as in Wald, "On fast
+ *              construction of SAH-based bounding volume hierarchies", 2007
+ *     bvh.c    the walk: a ray opens a node only if it meets its box (stage
+ *              08's slab_clip) before the nearest hit so far, the nearer of
+ *              two children first; a shadow ray stops at its first hit
+ *   the same tree made fast, the same answers bit for bit
+ *     wide.c   the binary tree collapsed to four children per node (Wald,
+ *              Benthin, Boulos, "Getting rid of packets", 2008; Dammertz,
+ *              Hanika, Keller, "Shallow bounding volume hierarchies for
+ *              fast SIMD ray tracing of incoherent rays", 2008), its boxes
+ *              in float rounded outward, four slab tests at once in SSE,
+ *              prefetching and no branch it can avoid
  *
- * The method.
- *   bvh_method             name "bvh", stage "09_bvh"; its params point at a
- *                          bvh_params (NULL: bvh_default_params())
- *   bvh_default_params()   leaves of at most 4 items, 16 bins, C_t = 1, C_i = 2
+ * The methods.
+ *   bvh_method             name "bvh", stage "09_bvh": what --accel bvh
+ *                          builds, the tree --bvh picks (params: a
+ *                          bvh_params; NULL: bvh_default_params(), wide)
+ *   bvh_binary_method      the binary tree of bvh.c (name "bvh-binary")
+ *   bvh_wide_method        the 4-wide tree of wide.c (name "bvh-wide")
+ *   bvh_default_params()   leaves of at most 4 items, 16 bins, C_t = 1,
+ *                          C_i = 2, the wide tree
+ *   bvh_params_or_default(params)   *params, or the defaults for NULL, with
+ *                          max_leaf and bins clamped to their ranges
  *   bvh_add_options(table, n, p)
- *        writes the defaults into *p and adds --bvh-leaf N (1 .. 15),
- *        --bvh-bins B (2 .. 64) and --bvh-ci C (the cost of an item test
- *        in units of a node visit) to the table; returns the new n
+ *        writes the defaults into *p and adds --bvh binary|wide, --bvh-leaf
+ *        N (1 .. 15), --bvh-bins B (2 .. 64) and --bvh-ci C (the cost of an
+ *        item test in units of a node visit) to the table; returns the new n
  *
  * The surface area heuristic (MacDonald & Booth, "Heuristics for ray
  * tracing using space subdivision", 1990).  A ray that meets a box of area
@@ -37,20 +49,21 @@
  *        C_i = p->cost_intersect; area > 0 (the areas are surface areas,
  *        aabb_area)
  *
- * The binary tree (sah.c), which bvh.c collapses; exported for the tests.
+ * The binary tree (sah.c), which bvh.c walks and wide.c collapses.
  *   bvh_binary_build(items, p, out)   0, or -1 when out of memory
  *   bvh_binary_free(t)
  *
  * For the tests.
- *   bvh_check(structure, items)
- *        walks a tree that bvh_method.build made and counts what is wrong:
- *        an item box not inside its leaf's box, a child node's box not inside
- *        its parent's, an item referenced other than exactly once, a leaf
- *        whose first items are not exactly its triangles (items->tri) or
- *        whose copy of a triangle's corners differs; 0 when the tree is sound
+ *   bvh_wide_check(structure, items)
+ *        walks a tree that bvh_wide_method.build made and counts what is
+ *        wrong: an item box not inside its leaf's box, a child node's box not
+ *        inside its parent's, an item referenced other than exactly once, a
+ *        leaf whose first items are not exactly its triangles (items->tri)
+ *        or whose copy of a triangle's corners differs; 0 when it is sound
  *
- * Four floats at once: f4 (below) is the SSE2 register both files use, or
- * where there is no SSE2 a struct of four floats with the same operations.
+ * Four floats at once: f4 (below) is the SSE2 register sah.c and wide.c
+ * use, or where there is no SSE2 a struct of four floats with the same
+ * operations.
  */
 #ifndef RT_BVH_H
 #define RT_BVH_H
@@ -69,7 +82,11 @@
 #define BVH_SAH_DEPTH 64
 #define BVH_MAX_DEPTH (BVH_SAH_DEPTH + 32)
 
+/* --bvh: which tree --accel bvh walks (the order of the option's names) */
+typedef enum { BVH_BINARY, BVH_WIDE } bvh_layout;
+
 typedef struct {
+    int layout;            /* a bvh_layout: the binary tree (bvh.c) or the 4-wide one (wide.c) */
     int max_leaf;          /* most items in a leaf, 1 .. BVH_MAX_LEAF */
     int bins;              /* bins per axis of the binned SAH, 2 .. BVH_MAX_BINS */
     double cost_traversal; /* C_t: visiting a node */
@@ -77,12 +94,13 @@ typedef struct {
 } bvh_params;
 
 bvh_params bvh_default_params(void);
+bvh_params bvh_params_or_default(const void *params);
 int bvh_add_options(cli_option *table, int n, bvh_params *p);
 double bvh_sah_cost(const bvh_params *p, double area, double area_left, int n_left, double area_right, int n_right);
 
-extern const accel_method bvh_method;
+extern const accel_method bvh_method, bvh_binary_method, bvh_wide_method;
 
-int bvh_check(const void *structure, const accel_items *items);
+int bvh_wide_check(const void *structure, const accel_items *items);
 
 /* ---------------------------------------------------------------- the binary tree */
 
@@ -108,11 +126,11 @@ void bvh_binary_free(bvh_binary *t);
 
 /* ---------------------------------------------------------------- four floats at once */
 
-/* sah.c bins four floats at a time and bvh.c tests four boxes at a time.
+/* sah.c bins four floats at a time and wide.c tests four boxes at a time.
  * SSE2 is part of every x86-64; elsewhere the same operations one lane at
  * a time.  min and max are written as a < b ? a : b, which is exactly what
  * the SSE instructions compute: when either is NaN the answer is b (the
- * slab test relies on that, see bvh.c).  f4_load wants 16-byte alignment. */
+ * slab test relies on that, see wide.c).  f4_load wants 16-byte alignment. */
 #if defined(__SSE2__)
 #include <emmintrin.h>
 typedef __m128 f4;

@@ -2,7 +2,7 @@
 #
 #   make            build common/ as a library and every stage to build/bin/NN_topic
 #   make demo       install what is missing, build, render the gallery (build/gallery/)
-#   make test       build and run every test; ends with "N passed, N failed"
+#   make test       build and run every test; ends with "N passed, N failed, N skipped"
 #   make refs       remake the reference images in tests/ref/
 #   make fuzz       run the NFF reader under libFuzzer (clang) for FUZZ_SECONDS
 #   make clean

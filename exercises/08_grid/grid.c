@@ -8,7 +8,7 @@
  * Builds on: common/accel.h (accel_try), slab.c (slab_clip), 07_surfaces
  *            (surfaces_items_make makes the items)
  * New:       grid_resolution(), grid_bin(), grid_dda_start(),
- *            grid_dda_next(), grid_walk(), grid_method
+ *            grid_dda_next(), grid_walk(), grid_search_items(), grid_method
  *
  * Sources: J. Amanatides and A. Woo, "A Fast Voxel Traversal Algorithm for
  * Ray Tracing", Eurographics '87, 3-10 (the walk and the mailbox);
@@ -370,44 +370,39 @@ static vec3 inverse(vec3 d)
     return v3(1 / d.x, 1 / d.y, 1 / d.z); /* ±inf for a zero component: slab_clip expects it */
 }
 
-/* The nearest hit: walk the cells front to back, testing each item once. */
-static bool grid_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
-                         accel_hit *ah, stats *st)
+/* The walk of both searches (grid_search, grid.h): the cells the ray
+ * pierces, front to back, each item tested once; true when it found a hit. */
+static bool walk(const grid *g, grid_search s)
 {
-    const grid *g = structure;
+    const accel_hit *ah = s.ah;
     grid_dda w;
-    if (!grid_dda_start(&w, &g->f, r, inverse(r.d), t_min, t_max))
+    if (!grid_dda_start(&w, &g->f, s.r, inverse(s.r.d), s.t_min, ah->h.t))
         return false;
     mailbox mb;
     mailbox_init(&mb);
     const int *start = g->cells.start, *item = g->cells.item;
     do {
-        st->c[ST_TRAVERSAL_STEPS]++;
-        for (int j = start[w.index]; j < start[w.index + 1]; j++)
-            if (!mailbox_seen(&mb, item[j]))
-                accel_try(items, item[j], r, t_min, ah, st);
+        s.st->c[ST_TRAVERSAL_STEPS]++;
+        if (grid_search_items(&s, &mb, item + start[w.index], start[w.index + 1] - start[w.index]))
+            break; /* a shadow ray met something */
         /* TODO 8.3: stop once the best hit lies in this cell (or t_max does) */
     } while (dda_step(&w));
     return ah->item >= 0;
 }
 
+static bool grid_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
+                         accel_hit *ah, stats *st)
+{
+    (void)t_max; /* already in ah->h.t */
+    return walk(structure, (grid_search){items, r, t_min, ah, false, st});
+}
+
 /* Any hit (shadow rays): the same walk, the first hit ends it. */
 static bool grid_any(const void *structure, const accel_items *items, ray r, double t_min, double t_max, stats *st)
 {
-    const grid *g = structure;
-    grid_dda w;
-    if (!grid_dda_start(&w, &g->f, r, inverse(r.d), t_min, t_max))
-        return false;
-    mailbox mb;
-    mailbox_init(&mb);
-    const int *start = g->cells.start, *item = g->cells.item;
-    do {
-        st->c[ST_TRAVERSAL_STEPS]++;
-        for (int j = start[w.index]; j < start[w.index + 1]; j++)
-            if (!mailbox_seen(&mb, item[j]) && accel_try_any(items, item[j], r, t_min, t_max, st))
-                return true;
-    } while (t_max > w.t_exit && dda_step(&w));
-    return false;
+    accel_hit ah;
+    accel_hit_init(&ah, t_max);
+    return walk(structure, (grid_search){items, r, t_min, &ah, true, st});
 }
 
 const accel_method grid_method = {"grid", "08_grid", grid_build, grid_nearest, grid_any, grid_destroy, NULL};

@@ -8,7 +8,7 @@
  *            only from t_split on, and stops at the first leaf whose stretch
  *            of the ray holds its best hit
  * Slides:    "kd-Trees", "Surface Area Heuristic", "kd-Tree Traversal"
- * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (mailbox)
+ * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes)
  * New:       kdtree_method, kdtree_sah_cost()
  *
  * Build: Wald & Havran 2006, section 4's O(N log² N) algorithm: at every
@@ -32,7 +32,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "08_grid/grid.h" /* mailbox */
+#include "08_grid/grid.h" /* grid_search: mailboxes, one walk for both searches */
 #include "08_grid/slab.h"
 
 kdtree_params kdtree_default_params(void)
@@ -366,20 +366,20 @@ static bool kd_start(const kdtree *kd, ray r, double o[3], double inv[3], double
     return kd->nrefs > 0 && slab_clip(kd->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
 }
 
-static bool kd_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
-                       accel_hit *ah, stats *st)
+/* The walk of both searches (grid_search, 08_grid/grid.h): the leaves the
+ * ray meets, front to back, each item tested once; true when it found a hit. */
+static bool walk(const kdtree *kd, grid_search s)
 {
-    (void)t_max; /* already in ah->h.t */
-    const kdtree *kd = structure;
-    double o[3], inv[3], t0 = t_min, t1 = ah->h.t;
-    if (!kd_start(kd, r, o, inv, &t0, &t1))
+    const accel_hit *ah = s.ah;
+    double o[3], inv[3], t0 = s.t_min, t1 = ah->h.t;
+    if (!kd_start(kd, s.r, o, inv, &t0, &t1))
         return false;
     mailbox mb;
     mailbox_init(&mb);
     kd_todo stack[KD_MAX_DEPTH + 1], cur = {0, t0, t1};
     int sp = 0;
     for (;;) {
-        st->c[ST_TRAVERSAL_STEPS]++;
+        s.st->c[ST_TRAVERSAL_STEPS]++;
         const kd_node *nd = &kd->nodes[cur.node];
         if (!kd_is_leaf(nd)) {
             kd_todo next[2];
@@ -388,13 +388,12 @@ static bool kd_nearest(const void *structure, const accel_items *items, ray r, d
             cur = next[0];
             continue;
         }
-        const int *it = kd->items + nd->u.first;
-        for (int k = 0; k < kd_count(nd); k++)
-            if (!mailbox_seen(&mb, it[k]))
-                accel_try(items, it[k], r, t_min, ah, st);
+        if (grid_search_items(&s, &mb, kd->items + nd->u.first, kd_count(nd)))
+            break; /* a shadow ray met something */
         /* The stack holds the rest of the ray, nearest on top: once the top
          * begins strictly beyond the best hit, nothing below can beat it
-         * (a node beginning exactly at it may hold a lower item at the same t) */
+         * (a node beginning exactly at it may hold a lower item at the same t;
+         * a shadow ray's ah->h.t stays t_max, so it walks on) */
         if (sp == 0 || stack[sp - 1].t0 > ah->h.t)
             break;
         cur = stack[--sp];
@@ -402,34 +401,18 @@ static bool kd_nearest(const void *structure, const accel_items *items, ray r, d
     return ah->item >= 0;
 }
 
+static bool kd_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
+                       accel_hit *ah, stats *st)
+{
+    (void)t_max; /* already in ah->h.t */
+    return walk(structure, (grid_search){items, r, t_min, ah, false, st});
+}
+
 static bool kd_any(const void *structure, const accel_items *items, ray r, double t_min, double t_max, stats *st)
 {
-    const kdtree *kd = structure;
-    double o[3], inv[3], t0 = t_min, t1 = t_max;
-    if (!kd_start(kd, r, o, inv, &t0, &t1))
-        return false;
-    mailbox mb;
-    mailbox_init(&mb);
-    kd_todo stack[KD_MAX_DEPTH + 1], cur = {0, t0, t1};
-    int sp = 0;
-    for (;;) {
-        st->c[ST_TRAVERSAL_STEPS]++;
-        const kd_node *nd = &kd->nodes[cur.node];
-        if (!kd_is_leaf(nd)) {
-            kd_todo next[2];
-            if (kd_children(nd, cur.node, o, inv, cur.t0, cur.t1, next) == 2)
-                stack[sp++] = next[1];
-            cur = next[0];
-            continue;
-        }
-        const int *it = kd->items + nd->u.first;
-        for (int k = 0; k < kd_count(nd); k++)
-            if (!mailbox_seen(&mb, it[k]) && accel_try_any(items, it[k], r, t_min, t_max, st))
-                return true;
-        if (sp == 0)
-            return false;
-        cur = stack[--sp];
-    }
+    accel_hit ah;
+    accel_hit_init(&ah, t_max);
+    return walk(structure, (grid_search){items, r, t_min, &ah, true, st});
 }
 
 const accel_method kdtree_method = {"kdtree", "10_kdtree", kd_build, kd_nearest, kd_any, kd_destroy, NULL};

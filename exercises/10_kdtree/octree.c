@@ -5,7 +5,7 @@
  *            touches; a ray crosses at most four of the eight children, in
  *            the order of the t's where it meets the three mid-planes
  * Slides:    "Octrees", "kd-Tree Traversal"
- * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (mailbox)
+ * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes)
  * New:       octree_method
  *
  * Build: Glassner 1984 (a node is cut when it holds more than max_items,
@@ -22,7 +22,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "08_grid/grid.h" /* mailbox */
+#include "08_grid/grid.h" /* grid_search: mailboxes, one walk for both searches */
 #include "08_grid/slab.h"
 
 octree_params octree_default_params(void)
@@ -259,20 +259,20 @@ static bool oct_start(const octree *oc, ray r, double o[3], double inv[3], doubl
     return oc->nrefs > 0 && slab_clip(oc->box, r.o, v3(inv[0], inv[1], inv[2]), t0, t1);
 }
 
-static bool oct_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
-                        accel_hit *ah, stats *st)
+/* The walk of both searches (grid_search, 08_grid/grid.h): the leaves the
+ * ray meets, front to back, each item tested once; true when it found a hit. */
+static bool walk(const octree *oc, grid_search s)
 {
-    (void)t_max; /* already in ah->h.t */
-    const octree *oc = structure;
-    double o[3], inv[3], t0 = t_min, t1 = ah->h.t;
-    if (!oct_start(oc, r, o, inv, &t0, &t1))
+    const accel_hit *ah = s.ah;
+    double o[3], inv[3], t0 = s.t_min, t1 = ah->h.t;
+    if (!oct_start(oc, s.r, o, inv, &t0, &t1))
         return false;
     mailbox mb;
     mailbox_init(&mb);
     oct_todo stack[OCT_STACK], cur = {0, t0, t1, oc->box};
     int sp = 0;
     for (;;) {
-        st->c[ST_TRAVERSAL_STEPS]++;
+        s.st->c[ST_TRAVERSAL_STEPS]++;
         const oct_node *nd = &oc->nodes[cur.node];
         if (nd->count == OCT_INNER) {
             oct_todo next[8];
@@ -282,10 +282,8 @@ static bool oct_nearest(const void *structure, const accel_items *items, ray r, 
             cur = next[0];
             continue;
         }
-        const int *it = oc->items + nd->first;
-        for (uint32_t k = 0; k < nd->count; k++)
-            if (!mailbox_seen(&mb, it[k]))
-                accel_try(items, it[k], r, t_min, ah, st);
+        if (grid_search_items(&s, &mb, oc->items + nd->first, (int)nd->count))
+            break; /* a shadow ray met something */
         /* As in the kd-tree: stop once the next node begins strictly beyond
          * the best hit (at a tie it may hold a lower item at the same t) */
         if (sp == 0 || stack[sp - 1].t0 > ah->h.t)
@@ -295,35 +293,18 @@ static bool oct_nearest(const void *structure, const accel_items *items, ray r, 
     return ah->item >= 0;
 }
 
+static bool oct_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
+                        accel_hit *ah, stats *st)
+{
+    (void)t_max; /* already in ah->h.t */
+    return walk(structure, (grid_search){items, r, t_min, ah, false, st});
+}
+
 static bool oct_any(const void *structure, const accel_items *items, ray r, double t_min, double t_max, stats *st)
 {
-    const octree *oc = structure;
-    double o[3], inv[3], t0 = t_min, t1 = t_max;
-    if (!oct_start(oc, r, o, inv, &t0, &t1))
-        return false;
-    mailbox mb;
-    mailbox_init(&mb);
-    oct_todo stack[OCT_STACK], cur = {0, t0, t1, oc->box};
-    int sp = 0;
-    for (;;) {
-        st->c[ST_TRAVERSAL_STEPS]++;
-        const oct_node *nd = &oc->nodes[cur.node];
-        if (nd->count == OCT_INNER) {
-            oct_todo next[8];
-            int m = oct_children(nd, cur.box, o, inv, cur.t0, cur.t1, next);
-            for (int i = m - 1; i >= 1; i--)
-                stack[sp++] = next[i];
-            cur = next[0];
-            continue;
-        }
-        const int *it = oc->items + nd->first;
-        for (uint32_t k = 0; k < nd->count; k++)
-            if (!mailbox_seen(&mb, it[k]) && accel_try_any(items, it[k], r, t_min, t_max, st))
-                return true;
-        if (sp == 0)
-            return false;
-        cur = stack[--sp];
-    }
+    accel_hit ah;
+    accel_hit_init(&ah, t_max);
+    return walk(structure, (grid_search){items, r, t_min, &ah, true, st});
 }
 
 const accel_method octree_method = {"octree", "10_kdtree", oct_build, oct_nearest, oct_any, oct_destroy, NULL};

@@ -63,6 +63,10 @@
  *        otherwise).  It may forget (then an item is tested twice, which
  *        costs time but never changes the answer), but never claims an item
  *        it was not given.
+ *   grid_search, grid_search_items(s, mb, item, n)
+ *        one search along a ray, for the nearest hit or for any hit: tests
+ *        the items of a cell or leaf that a walk visits, each once (see
+ *        "one walk, two questions" below).
  */
 #ifndef RT_GRID_H
 #define RT_GRID_H
@@ -154,6 +158,43 @@ static inline bool mailbox_seen(mailbox *m, int item)
     if (*slot == item)
         return true;
     *slot = item;
+    return false;
+}
+
+/* ---------------------------------------------------------------- one walk, two questions */
+
+/* A structure answers two questions with one walk: the nearest hit (an eye
+ * or a reflected ray) and whether anything is hit at all (a shadow ray).
+ * The walk is the same; what differs is what a hit does.  The nearest-hit
+ * search keeps the best hit so far in *ah and goes on while a later cell
+ * or leaf could still hold a nearer one; the any-hit search ends at its
+ * first hit.  Either way ah->h.t is where the search ends (t_max until a
+ * nearest hit shrinks it), so a walk's stop rule is the same for both.
+ * The grids of stage 08 and the trees of stage 10 walk with it. */
+typedef struct {
+    const accel_items *items;
+    ray r;
+    double t_min;
+    accel_hit *ah; /* the best hit so far, after accel_hit_init(ah, t_max) */
+    bool any_hit;  /* a shadow ray: the first hit ends the search (its item in ah->item) */
+    stats *st;
+} grid_search;
+
+/* Tests the items item[0 .. n-1] of one cell or leaf, each only if the ray
+ * has not tested it before (mb: the walk's mailbox); true when the search
+ * is over: an any-hit search met an item. */
+static inline bool grid_search_items(const grid_search *s, mailbox *mb, const int *item, int n)
+{
+    for (int j = 0; j < n; j++) {
+        if (mailbox_seen(mb, item[j]))
+            continue;
+        if (!s->any_hit) {
+            accel_try(s->items, item[j], s->r, s->t_min, s->ah, s->st);
+        } else if (accel_try_any(s->items, item[j], s->r, s->t_min, s->ah->h.t, s->st)) {
+            s->ah->item = item[j];
+            return true;
+        }
+    }
     return false;
 }
 

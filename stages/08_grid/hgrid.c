@@ -251,33 +251,34 @@ static void *hgrid_build(const accel_items *items, const void *params, accel_inf
 
 /* ---------------------------------------------------------------- walking */
 
+/* One search through the hierarchy: one mailbox serves every grid. */
 typedef struct {
     const hgrid *h;
-    const accel_items *items;
-    ray r;
+    grid_search s;
     vec3 inv_d;
-    double t_min;
     mailbox mb;
-    stats *st;
 } walk;
 
-/* Walks grid gi over [t0, t1] front to back, testing each cell's items
- * and descending into sub-grids; true once the nearest hit is settled (it
- * lies in a cell walked, so nothing later can be nearer: grid.c, 8.3). */
-static bool nearest_in(walk *k, int gi, double t0, double t1, accel_hit *ah)
+/* Walks grid gi over [t0, t1] front to back, testing each cell's items and
+ * descending into sub-grids, for either search (grid_search, grid.h); true
+ * once the search is settled: a shadow ray met something, or the nearest
+ * hit lies in a cell walked, so nothing later can be nearer (grid.c, 8.3).
+ * A sub-grid's walk ends with its cell's stretch; then the cell's own check
+ * decides for the parent. */
+static bool walk_grid(walk *k, int gi, double t0, double t1)
 {
     const hgrid_level *g = &k->h->grids[gi];
+    const accel_hit *ah = k->s.ah;
     grid_dda w;
-    if (!grid_dda_start(&w, &g->f, k->r, k->inv_d, t0, t1))
+    if (!grid_dda_start(&w, &g->f, k->s.r, k->inv_d, t0, t1))
         return false;
     do {
-        k->st->c[ST_TRAVERSAL_STEPS]++;
+        k->s.st->c[ST_TRAVERSAL_STEPS]++;
         const hgrid_cell *c = &k->h->cells[g->first_cell + w.index];
-        for (int j = c->first; j < c->first + c->count; j++)
-            if (!mailbox_seen(&k->mb, k->h->items[j]))
-                accel_try(k->items, k->h->items[j], k->r, k->t_min, ah, k->st);
+        if (grid_search_items(&k->s, &k->mb, k->h->items + c->first, c->count))
+            return true;
         /* BEGIN SOLUTION 8.5: walk the cell's sub-grid over the cell's stretch of the ray */
-        if (c->child >= 0 && nearest_in(k, c->child, w.t_enter, w.t_exit, ah))
+        if (c->child >= 0 && walk_grid(k, c->child, w.t_enter, w.t_exit))
             return true;
         /* END SOLUTION */
         if (ah->h.t <= w.t_exit)
@@ -286,53 +287,30 @@ static bool nearest_in(walk *k, int gi, double t0, double t1, accel_hit *ah)
     return false;
 }
 
-/* The same walk for shadow rays: true at the first item hit in
- * (t_min, t_max); a walk ends at t_max (a sub-grid's walk may end sooner,
- * then its cell's own check ends the parent's). */
-static bool any_in(walk *k, int gi, double t0, double t1, double t_max)
+/* The search over the top grid, from t_min to where it ends (ah->h.t) */
+static bool hgrid_search(const hgrid *h, grid_search s)
 {
-    const hgrid_level *g = &k->h->grids[gi];
-    grid_dda w;
-    if (!grid_dda_start(&w, &g->f, k->r, k->inv_d, t0, t1))
-        return false;
-    do {
-        k->st->c[ST_TRAVERSAL_STEPS]++;
-        const hgrid_cell *c = &k->h->cells[g->first_cell + w.index];
-        for (int j = c->first; j < c->first + c->count; j++)
-            if (!mailbox_seen(&k->mb, k->h->items[j]) &&
-                accel_try_any(k->items, k->h->items[j], k->r, k->t_min, t_max, k->st))
-                return true;
-        if (c->child >= 0 && any_in(k, c->child, w.t_enter, w.t_exit, t_max))
-            return true;
-    } while (t_max > w.t_exit && grid_dda_next(&w));
-    return false;
-}
-
-static void walk_init(walk *k, const hgrid *h, const accel_items *items, ray r, double t_min, stats *st)
-{
-    k->h = h;
-    k->items = items;
-    k->r = r;
-    k->inv_d = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z); /* ±inf for a zero component: slab_clip expects it */
-    k->t_min = t_min;
-    k->st = st;
-    mailbox_init(&k->mb);
+    walk k;
+    k.h = h;
+    k.s = s;
+    k.inv_d = v3(1 / s.r.d.x, 1 / s.r.d.y, 1 / s.r.d.z); /* ±inf for a zero component: slab_clip expects it */
+    mailbox_init(&k.mb);
+    walk_grid(&k, 0, s.t_min, s.ah->h.t);
+    return s.ah->item >= 0;
 }
 
 static bool hgrid_nearest(const void *structure, const accel_items *items, ray r, double t_min, double t_max,
                           accel_hit *ah, stats *st)
 {
-    walk k;
-    walk_init(&k, structure, items, r, t_min, st);
-    nearest_in(&k, 0, t_min, t_max, ah);
-    return ah->item >= 0;
+    (void)t_max; /* already in ah->h.t */
+    return hgrid_search(structure, (grid_search){items, r, t_min, ah, false, st});
 }
 
 static bool hgrid_any(const void *structure, const accel_items *items, ray r, double t_min, double t_max, stats *st)
 {
-    walk k;
-    walk_init(&k, structure, items, r, t_min, st);
-    return any_in(&k, 0, t_min, t_max, t_max);
+    accel_hit ah;
+    accel_hit_init(&ah, t_max);
+    return hgrid_search(structure, (grid_search){items, r, t_min, &ah, true, st});
 }
 
 const accel_method hgrid_method = {"hgrid", "08_grid", hgrid_build, hgrid_nearest, hgrid_any, hgrid_destroy,

@@ -25,7 +25,9 @@ SPD_DIR ?= ../shared/spd
 PKGS      := stb liblzma
 PKG_CFLAGS := $(shell $(PKG_CONFIG) --cflags $(PKGS) 2>/dev/null)
 PKG_LIBS   := $(shell $(PKG_CONFIG) --libs $(PKGS) 2>/dev/null)
-TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags criterion 2>/dev/null)
+# tests/support/: headers only the tests include (accel_check.h), kept out of
+# the lesson folders that exercises/ copies
+TEST_CFLAGS := $(shell $(PKG_CONFIG) --cflags criterion 2>/dev/null) -Itests/support
 TEST_LIBS   := $(shell $(PKG_CONFIG) --libs criterion 2>/dev/null)
 # glTF: common/gltf.cc, the one C++ file, over Debian's shared libtinygltf
 GLTF_CFLAGS := $(shell $(PKG_CONFIG) --cflags tinygltf 2>/dev/null)

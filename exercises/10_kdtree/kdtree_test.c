@@ -7,8 +7,7 @@
 #include <math.h>
 #include <string.h>
 
-#include "08_grid/accel_check.h"
-#include "08_grid/slab.h"
+#include "accel_check.h"
 #include "10_kdtree/kdtree.h"
 #include "testing.h"
 
@@ -22,51 +21,10 @@ static kdtree_params wald_havran(void)
                            .min_items = 0};
 }
 
-static aabb box(double x0, double y0, double z0, double x1, double y1, double z1)
-{
-    return (aabb){v3(x0, y0, z0), v3(x1, y1, z1)};
-}
-
 /* ---------------------------------------------------------------- hand-made items */
 
-/* Items that are only boxes: the test hits a box where the ray enters it
- * (when `solid`) or never, and logs every item it is asked about. */
-typedef struct {
-    aabb box[16];
-    int n;
-    bool solid;
-    int log[64], nlog;
-    accel_items items;
-} box_items;
-
-static bool box_test(const void *ctx, int item, ray r, double t_min, double t_max, accel_hit *ah, stats *st)
-{
-    box_items *b = (box_items *)ctx; /* the test's own, writable object */
-    st->c[ST_ISECT_TESTS]++;
-    if (b->nlog < 64)
-        b->log[b->nlog++] = item;
-    double t0 = t_min, t1 = t_max;
-    vec3 inv = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z);
-    if (!b->solid || !slab_clip(b->box[item], r.o, inv, &t0, &t1) || !(t0 > t_min))
-        return false;
-    ah->h.t = t0;
-    ah->h.prim = item;
-    ah->pending = false;
-    return true;
-}
-
-static const accel_items *box_items_make(box_items *b, const aabb *boxes, int n, bool solid)
-{
-    memset(b, 0, sizeof *b);
-    memcpy(b->box, boxes, sizeof *boxes * (size_t)n);
-    b->n = n;
-    b->solid = solid;
-    aabb all = aabb_empty();
-    for (int i = 0; i < n; i++)
-        all = aabb_union(all, boxes[i]);
-    b->items = (accel_items){.n = n, .box = b->box, .test = box_test, .ctx = b, .bounds = all};
-    return &b->items;
-}
+/* Items that are boxes: check_boxes_make (accel_check.h), unpadded, so that
+ * the cuts below lie exactly on their faces. */
 
 static kdtree *build(const accel_items *items, const kdtree_params *p, accel_info *info)
 {
@@ -106,7 +64,7 @@ Test(kdtree, sah_cost_of_a_hand_made_cut)
      * Cut y = 0.25: L = 2×0.25×1, SA 5.5; R = 2×0.75×1, SA 8.5;
      *   2 and 2:          1 + 2 (0.55·2 + 0.85·2) = 1 + 2·2.8 = 6.6 */
     kdtree_params p = {.cost_traversal = 1, .cost_intersect = 2, .empty_bonus = 0.8, .max_depth = -1};
-    aabb v = box(0, 0, 0, 2, 1, 1);
+    aabb v = check_box3(0, 0, 0, 2, 1, 1);
     cr_assert_float_eq(kdtree_sah_cost(v, 0, 0.5, 3, 5, &p), 11.4, EPS);
     cr_assert_float_eq(kdtree_sah_cost(v, 0, 0.5, 0, 5, &p), 7.2, EPS);
     cr_assert_float_eq(kdtree_sah_cost(v, 0, 0.5, 3, 0, &p), 2.72, EPS);
@@ -117,7 +75,7 @@ Test(kdtree, sah_cost_without_area_is_infinite)
 {
     /* A segment has no surface: no ray can be said to meet it. */
     kdtree_params p = wald_havran();
-    cr_assert(isinf(kdtree_sah_cost(box(0, 0, 0, 1, 0, 0), 0, 0.5, 1, 1, &p)));
+    cr_assert(isinf(kdtree_sah_cost(check_box3(0, 0, 0, 1, 0, 0), 0, 0.5, 1, 1, &p)));
 }
 
 /* ---------------------------------------------------------------- tree shapes */
@@ -133,9 +91,9 @@ Test(kdtree, two_boxes_are_cut_apart_and_the_empty_gap_cut_off)
      *   0.8 (15 + 20 · 6/18) = 17.33 < 20: cut off the empty gap.
      * Nodes (depth first): 0 cut x=-1.5, 1 {A}, 2 cut x=1.5, 3 {}, 4 {B}.
      * The tree's SAH: 15·22/22 + 15·18/22 + 20·6/22 + 20·6/22 = 15 + 510/22. */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5)};
-    box_items bi;
-    const accel_items *items = box_items_make(&bi, b, 2, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5)};
+    check_boxes bs;
+    const accel_items *items = check_boxes_make(&bs, b, 2, false);
     kdtree_params p = wald_havran();
     accel_info info;
     kdtree *kd = build(items, &p, &info);
@@ -168,10 +126,10 @@ Test(kdtree, a_box_across_the_cut_goes_to_both_sides)
      *   x = 1.5, 1 | 2:   15 + 20 (14/18 + 6/18·2) = 43.9 > 40
      *   y = -0.4, 2 | 1:  15 + 20 (9/18·2 + 17/18) = 53.9 > 40: leaf.
      * (-0.4 is rounded up to a float, which moves these by 1e-7.) */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5),
-                      box(-2.5, -.5, -.5, 2.5, -.4, .5)};
-    box_items bi;
-    const accel_items *items = box_items_make(&bi, b, 3, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5),
+                      check_box3(-2.5, -.5, -.5, 2.5, -.4, .5)};
+    check_boxes bs;
+    const accel_items *items = check_boxes_make(&bs, b, 3, false);
     kdtree_params p = wald_havran();
     accel_info info;
     kdtree *kd = build(items, &p, &info);
@@ -192,10 +150,10 @@ Test(kdtree, a_flat_box_in_the_plane_goes_to_one_side)
      * The cut x = -1.5 sees P as planar: left, 2 | 1, costs
      * 15 + 20 (6/22·2 + 18/22) = 42.27; right, 1 | 2, costs 15 + 20 (6/22 +
      * 18/22·2) = 53.18; the leaf 60.  So P joins A on the left only. */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5),
-                      box(-1.5, -.2, -.2, -1.5, .2, .2)};
-    box_items bi;
-    const accel_items *items = box_items_make(&bi, b, 3, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5),
+                      check_box3(-1.5, -.2, -.2, -1.5, .2, .2)};
+    check_boxes bs;
+    const accel_items *items = check_boxes_make(&bs, b, 3, false);
     kdtree_params p = wald_havran();
     accel_info info;
     kdtree *kd = build(items, &p, &info);
@@ -207,9 +165,9 @@ Test(kdtree, a_flat_box_in_the_plane_goes_to_one_side)
 
 Test(kdtree, depth_limit_and_min_items_make_leaves)
 {
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5)};
-    box_items bi;
-    const accel_items *items = box_items_make(&bi, b, 2, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5)};
+    check_boxes bs;
+    const accel_items *items = check_boxes_make(&bs, b, 2, false);
     kdtree_params p = wald_havran();
     accel_info info;
     p.max_depth = 1; /* the gap is no longer cut off */
@@ -340,37 +298,38 @@ Test(kdtree, leaves_hold_every_item_whose_box_reaches_in)
 
 /* ---------------------------------------------------------------- traversal order */
 
-static int trace_log(box_items *bi, const kdtree_params *p, ray r, int *log)
+static int trace_log(check_boxes *bs, const kdtree_params *p, ray r, int *log)
 {
     accel a;
     accel_method m = kdtree_method;
     m.params = p;
-    cr_assert_eq(accel_build(&m, &bi->items, &a), 0);
+    cr_assert_eq(accel_build(&m, &bs->items, &a), 0);
     stats st;
     memset(&st, 0, sizeof st);
     hit h;
-    bi->nlog = 0;
+    bs->nlog = 0;
     accel_nearest(&a, r, 1e-9, INFINITY, &h, &st);
-    memcpy(log, bi->log, sizeof bi->log);
+    memcpy(log, bs->log, sizeof bs->log);
     accel_free(&a);
-    return bi->nlog;
+    return bs->nlog;
 }
 
 Test(kdtree, ray_meets_leaves_front_to_back)
 {
     /* The two-box tree: leaves {A}, {}, {B} along x.  Nothing is hit, so
      * every leaf the ray crosses is visited, in the order it crosses them. */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5)};
-    box_items bi;
-    box_items_make(&bi, b, 2, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5)};
+    check_boxes bs;
+    check_boxes_make(&bs, b, 2, false);
+    bs.hits = false; /* ghosts: the ray is asked about every box on its way */
     kdtree_params p = wald_havran();
     int log[64];
-    cr_assert_eq(trace_log(&bi, &p, make_ray(v3(-5, 0, 0), v3(1, 0, 0)), log), 2);
+    cr_assert_eq(trace_log(&bs, &p, make_ray(v3(-5, 0, 0), v3(1, 0, 0)), log), 2);
     cr_assert(log[0] == 0 && log[1] == 1, "along +x: %d then %d", log[0], log[1]);
-    cr_assert_eq(trace_log(&bi, &p, make_ray(v3(5, 0.1, 0.2), v3(-1, 0, 0)), log), 2);
+    cr_assert_eq(trace_log(&bs, &p, make_ray(v3(5, 0.1, 0.2), v3(-1, 0, 0)), log), 2);
     cr_assert(log[0] == 1 && log[1] == 0, "along -x: %d then %d", log[0], log[1]);
     /* Starting inside B's leaf, heading away from A: A is never asked. */
-    cr_assert_eq(trace_log(&bi, &p, make_ray(v3(2, 0, 0), v3(1, 0.1, 0)), log), 1);
+    cr_assert_eq(trace_log(&bs, &p, make_ray(v3(2, 0, 0), v3(1, 0.1, 0)), log), 1);
     cr_assert_eq(log[0], 1);
 }
 
@@ -378,25 +337,26 @@ Test(kdtree, stops_at_the_leaf_holding_the_hit)
 {
     /* Solid boxes: along +x the ray hits A in the first leaf, whose stretch
      * ends at x = -1.5; B's leaf begins beyond the hit and is not visited. */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5)};
-    box_items bi;
-    box_items_make(&bi, b, 2, true);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5)};
+    check_boxes bs;
+    check_boxes_make(&bs, b, 2, false);
     kdtree_params p = wald_havran();
     int log[64];
-    cr_assert_eq(trace_log(&bi, &p, make_ray(v3(-5, 0, 0), v3(1, 0, 0)), log), 1);
+    cr_assert_eq(trace_log(&bs, &p, make_ray(v3(-5, 0, 0), v3(1, 0, 0)), log), 1);
     cr_assert_eq(log[0], 0);
 }
 
 Test(kdtree, item_in_several_leaves_is_tested_once)
 {
     /* The floor C lies in both leaves of the three-box tree. */
-    const aabb b[] = {box(-2.5, -.5, -.5, -1.5, .5, .5), box(1.5, -.5, -.5, 2.5, .5, .5),
-                      box(-2.5, -.5, -.5, 2.5, -.4, .5)};
-    box_items bi;
-    box_items_make(&bi, b, 3, false);
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5),
+                      check_box3(-2.5, -.5, -.5, 2.5, -.4, .5)};
+    check_boxes bs;
+    check_boxes_make(&bs, b, 3, false);
+    bs.hits = false; /* ghosts: the ray is asked about every box on its way */
     kdtree_params p = wald_havran();
     int log[64];
-    int n = trace_log(&bi, &p, make_ray(v3(-5, -0.45, 0), v3(1, 0, 0)), log);
+    int n = trace_log(&bs, &p, make_ray(v3(-5, -0.45, 0), v3(1, 0, 0)), log);
     cr_assert_eq(n, 3, "%d tests for three items", n);
     cr_assert(log[0] == 0 && log[1] == 2 && log[2] == 1);
 }

@@ -5,13 +5,13 @@
 #include <math.h>
 #include <string.h>
 
-#include "08_grid/accel_check.h"
+#include "accel_check.h"
 #include "08_grid/grid.h"
 #include "testing.h"
 
 /* ---------------------------------------------------------------- box items */
 
-/* Items that are boxes: check_boxes_make (08_grid/accel_check.h). */
+/* Items that are boxes: check_boxes_make (accel_check.h). */
 
 /* ---------------------------------------------------------------- resolution */
 

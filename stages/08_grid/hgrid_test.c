@@ -5,16 +5,15 @@
 #include <math.h>
 #include <string.h>
 
-#include "08_grid/accel_check.h"
+#include "accel_check.h"
 #include "08_grid/grid.h"
 #include "08_grid/hgrid.h"
 #include "testing.h"
 
 /* ---------------------------------------------------------------- box items */
 
-/* Items that are boxes (as in grid_test.c): hit where the ray enters them,
- * or leaves them when it starts inside; the accel box is padded. */
-/* Items that are boxes: check_boxes_make (08_grid/accel_check.h). */
+/* Items that are boxes: check_boxes_make (accel_check.h), hit where the ray
+ * enters them, or leaves them when it starts inside; the accel box is padded. */
 
 /* ---------------------------------------------------------------- a hand-built hierarchy */
 

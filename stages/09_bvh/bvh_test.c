@@ -12,7 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "08_grid/accel_check.h"
+#include "accel_check.h"
 #include "09_bvh/bvh.h"
 #include "testing.h"
 

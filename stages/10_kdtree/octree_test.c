@@ -7,15 +7,9 @@
 #include <math.h>
 #include <string.h>
 
-#include "08_grid/accel_check.h"
-#include "08_grid/slab.h"
+#include "accel_check.h"
 #include "10_kdtree/octree.h"
 #include "testing.h"
-
-static aabb box(double x0, double y0, double z0, double x1, double y1, double z1)
-{
-    return (aabb){v3(x0, y0, z0), v3(x1, y1, z1)};
-}
 
 /* The box of half-size h around the centre of octant k of [-1,1]³. */
 static aabb octant_box(int k, double h)
@@ -26,44 +20,8 @@ static aabb octant_box(int k, double h)
 
 /* ---------------------------------------------------------------- hand-made items */
 
-/* Items that are only boxes: the test hits a box where the ray enters it
- * (when `solid`) or never, and logs every item it is asked about. */
-typedef struct {
-    aabb box[16];
-    int n;
-    bool solid;
-    int log[64], nlog;
-    accel_items items;
-} box_items;
-
-static bool box_test(const void *ctx, int item, ray r, double t_min, double t_max, accel_hit *ah, stats *st)
-{
-    box_items *b = (box_items *)ctx; /* the test's own, writable object */
-    st->c[ST_ISECT_TESTS]++;
-    if (b->nlog < 64)
-        b->log[b->nlog++] = item;
-    double t0 = t_min, t1 = t_max;
-    vec3 inv = v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z);
-    if (!b->solid || !slab_clip(b->box[item], r.o, inv, &t0, &t1) || !(t0 > t_min))
-        return false;
-    ah->h.t = t0;
-    ah->h.prim = item;
-    ah->pending = false;
-    return true;
-}
-
-static const accel_items *box_items_make(box_items *b, const aabb *boxes, int n, bool solid)
-{
-    memset(b, 0, sizeof *b);
-    memcpy(b->box, boxes, sizeof *boxes * (size_t)n);
-    b->n = n;
-    b->solid = solid;
-    aabb all = aabb_empty();
-    for (int i = 0; i < n; i++)
-        all = aabb_union(all, boxes[i]);
-    b->items = (accel_items){.n = n, .box = b->box, .test = box_test, .ctx = b, .bounds = all};
-    return &b->items;
-}
+/* Items that are boxes: check_boxes_make (accel_check.h), unpadded, as the
+ * hand-worked trees below assume. */
 
 static octree *build(const accel_items *items, const octree_params *p, accel_info *info)
 {
@@ -86,10 +44,10 @@ static void assert_leaf(const octree *o, int node, const int *expect, int n)
 
 Test(octree, root_is_the_cube_around_the_scene)
 {
-    const aabb b[] = {box(0, 0, 0, 4, 1, 2)};
-    box_items bi;
+    const aabb b[] = {check_box3(0, 0, 0, 4, 1, 2)};
+    check_boxes bs;
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 1, false), NULL, &info);
+    octree *o = build(check_boxes_make(&bs, b, 1, false), NULL, &info);
     /* Centre (2, 0.5, 1), side 4. */
     cr_assert(o->box.lo.x == 0 && o->box.hi.x == 4);
     cr_assert(o->box.lo.y == -1.5 && o->box.hi.y == 2.5);
@@ -105,10 +63,10 @@ Test(octree, eight_octants_go_to_eight_children)
     aabb b[8];
     for (int k = 0; k < 8; k++)
         b[k] = octant_box(k, 0.4);
-    box_items bi;
+    check_boxes bs;
     octree_params p = {.max_items = 1, .max_depth = 4};
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 8, false), &p, &info);
+    octree *o = build(check_boxes_make(&bs, b, 8, false), &p, &info);
     cr_assert_eq(o->nodes[0].count, OCT_INNER);
     cr_assert_eq(o->nodes[0].first, 1);
     for (int k = 0; k < 8; k++)
@@ -129,11 +87,11 @@ Test(octree, a_box_around_the_centre_goes_to_every_child)
     aabb b[9];
     for (int k = 0; k < 8; k++)
         b[k] = octant_box(k, 0.4);
-    b[8] = box(-0.05, -0.05, -0.05, 0.05, 0.05, 0.05);
-    box_items bi;
+    b[8] = check_box3(-0.05, -0.05, -0.05, 0.05, 0.05, 0.05);
+    check_boxes bs;
     octree_params p = {.max_items = 1, .max_depth = 1};
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 9, false), &p, &info);
+    octree *o = build(check_boxes_make(&bs, b, 9, false), &p, &info);
     for (int k = 0; k < 8; k++)
         assert_leaf(o, 1 + k, (int[]){k, 8}, 2);
     cr_assert_eq(info.refs, 16);
@@ -145,11 +103,11 @@ Test(octree, empty_children_are_empty_leaves)
     /* Two boxes in octant 0 only: 2 references < 4 · 2, so the root is cut;
      * at max_depth 1 they share child 0, a point at (1,1,1) sits in
      * child 7, and six children stay empty. */
-    const aabb b[] = {box(-1, -1, -1, -0.6, -0.6, -0.6), box(-0.5, -0.5, -0.5, -0.1, -0.1, -0.1), box(1, 1, 1, 1, 1, 1)};
-    box_items bi;
+    const aabb b[] = {check_box3(-1, -1, -1, -0.6, -0.6, -0.6), check_box3(-0.5, -0.5, -0.5, -0.1, -0.1, -0.1), check_box3(1, 1, 1, 1, 1, 1)};
+    check_boxes bs;
     octree_params p = {.max_items = 1, .max_depth = 1};
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 3, false), &p, &info);
+    octree *o = build(check_boxes_make(&bs, b, 3, false), &p, &info);
     assert_leaf(o, 1, (int[]){0, 1}, 2);
     assert_leaf(o, 8, (int[]){2}, 1);
     cr_assert_eq(info.nodes, 9);
@@ -166,11 +124,11 @@ Test(octree, a_cut_that_copies_everything_is_not_made)
      * would cut in vain down to max_depth. */
     aabb b[6];
     for (int k = 0; k < 6; k++)
-        b[k] = box(-1 - 0.01 * k, -1, -1, 1, 1, 1 + 0.01 * k);
-    box_items bi;
+        b[k] = check_box3(-1 - 0.01 * k, -1, -1, 1, 1, 1 + 0.01 * k);
+    check_boxes bs;
     octree_params p = {.max_items = 1, .max_depth = 8};
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 6, false), &p, &info);
+    octree *o = build(check_boxes_make(&bs, b, 6, false), &p, &info);
     cr_assert_eq(info.nodes, 1);
     assert_leaf(o, 0, (int[]){0, 1, 2, 3, 4, 5}, 6);
     octree_method.destroy(o);
@@ -183,12 +141,12 @@ Test(octree, depth_limit_stops_the_cuts)
      * max_depth 2 stops them at the root's child 0's children. */
     aabb b[16];
     for (int k = 0; k < 16; k++)
-        b[k] = box(-1 + 0.001 * k, -1, -1, -0.999 + 0.001 * k, -0.999, -0.999);
-    b[15] = box(1, 1, 1, 1, 1, 1);
-    box_items bi;
+        b[k] = check_box3(-1 + 0.001 * k, -1, -1, -0.999 + 0.001 * k, -0.999, -0.999);
+    b[15] = check_box3(1, 1, 1, 1, 1, 1);
+    check_boxes bs;
     octree_params p = {.max_items = 1, .max_depth = 2};
     accel_info info;
-    octree *o = build(box_items_make(&bi, b, 16, false), &p, &info);
+    octree *o = build(check_boxes_make(&bs, b, 16, false), &p, &info);
     cr_assert_eq(info.depth, 2);
     cr_assert_eq(info.nodes, 1 + 8 + 8); /* the root, its children, child 0's children */
     assert_leaf(o, 8, (int[]){15}, 1);
@@ -283,41 +241,42 @@ Test(octree, leaves_hold_every_item_whose_box_reaches_in)
 
 /* The items the ray is asked about, in order, over the eight octant boxes
  * (one a child, cube [-0.9,0.9]³). */
-static int trace_log(box_items *bi, ray r, int *log)
+static int trace_log(check_boxes *bs, ray r, int *log)
 {
     accel a;
     accel_method m = octree_method;
     static const octree_params p = {.max_items = 1, .max_depth = 1};
     m.params = &p;
-    cr_assert_eq(accel_build(&m, &bi->items, &a), 0);
+    cr_assert_eq(accel_build(&m, &bs->items, &a), 0);
     stats st;
     memset(&st, 0, sizeof st);
     hit h;
-    bi->nlog = 0;
+    bs->nlog = 0;
     accel_nearest(&a, r, 1e-9, INFINITY, &h, &st);
-    memcpy(log, bi->log, sizeof bi->log);
+    memcpy(log, bs->log, sizeof bs->log);
     accel_free(&a);
-    return bi->nlog;
+    return bs->nlog;
 }
 
-static void octants(box_items *bi, bool solid)
+static void octants(check_boxes *bs, bool solid)
 {
     aabb b[8];
     for (int k = 0; k < 8; k++)
         b[k] = octant_box(k, 0.4);
-    box_items_make(bi, b, 8, solid);
+    check_boxes_make(bs, b, 8, false);
+    bs->hits = solid;
 }
 
 Test(octree, ray_along_an_axis_meets_children_in_order)
 {
-    box_items bi;
-    octants(&bi, false);
+    check_boxes bs;
+    octants(&bs, false);
     int log[64];
-    cr_assert_eq(trace_log(&bi, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log), 2);
+    cr_assert_eq(trace_log(&bs, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log), 2);
     cr_assert(log[0] == 0 && log[1] == 1, "along +x: %d then %d", log[0], log[1]);
-    cr_assert_eq(trace_log(&bi, make_ray(v3(2, 0.5, 0.5), v3(-1, 0, 0)), log), 2);
+    cr_assert_eq(trace_log(&bs, make_ray(v3(2, 0.5, 0.5), v3(-1, 0, 0)), log), 2);
     cr_assert(log[0] == 7 && log[1] == 6, "along -x: %d then %d", log[0], log[1]);
-    cr_assert_eq(trace_log(&bi, make_ray(v3(0.5, -0.5, 3), v3(0, 0, -1)), log), 2);
+    cr_assert_eq(trace_log(&bs, make_ray(v3(0.5, -0.5, 3), v3(0, 0, -1)), log), 2);
     cr_assert(log[0] == 5 && log[1] == 1, "along -z: %d then %d", log[0], log[1]);
 }
 
@@ -327,24 +286,24 @@ Test(octree, diagonal_ray_meets_children_in_order)
      * entered at t = 1.1 (x = -0.9) where y = 0.02 > 0 and z = -0.15 < 0:
      * child 2 (y high).  Then z = 0 at t = 1.4: child 6; x = 0 at t = 2:
      * child 7; y's plane was crossed at t = 1, before the cube. */
-    box_items bi;
-    octants(&bi, false);
+    check_boxes bs;
+    octants(&bs, false);
     int log[64];
-    int n = trace_log(&bi, make_ray(v3(-2, -0.2, -0.7), v3(1, 0.2, 0.5)), log);
+    int n = trace_log(&bs, make_ray(v3(-2, -0.2, -0.7), v3(1, 0.2, 0.5)), log);
     cr_assert_eq(n, 3);
     cr_assert(log[0] == 2 && log[1] == 6 && log[2] == 7, "children %d %d %d", log[0], log[1], log[2]);
     /* Backwards along the same line: 7, 6, 2. */
-    n = trace_log(&bi, make_ray(v3(1, 0.4, 0.8), v3(-1, -0.2, -0.5)), log);
+    n = trace_log(&bs, make_ray(v3(1, 0.4, 0.8), v3(-1, -0.2, -0.5)), log);
     cr_assert_eq(n, 3);
     cr_assert(log[0] == 7 && log[1] == 6 && log[2] == 2, "children %d %d %d", log[0], log[1], log[2]);
 }
 
 Test(octree, stops_at_the_child_holding_the_hit)
 {
-    box_items bi;
-    octants(&bi, true);
+    check_boxes bs;
+    octants(&bs, true);
     int log[64];
-    cr_assert_eq(trace_log(&bi, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log), 1);
+    cr_assert_eq(trace_log(&bs, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log), 1);
     cr_assert_eq(log[0], 0);
 }
 
@@ -353,11 +312,12 @@ Test(octree, item_in_several_leaves_is_tested_once)
     aabb b[9];
     for (int k = 0; k < 8; k++)
         b[k] = octant_box(k, 0.4);
-    b[8] = box(-0.9, -0.05, -0.05, 0.9, 0.05, 0.05); /* a rod along x through the centre: all eight children */
-    box_items bi;
-    box_items_make(&bi, b, 9, false);
+    b[8] = check_box3(-0.9, -0.05, -0.05, 0.9, 0.05, 0.05); /* a rod along x through the centre: all eight children */
+    check_boxes bs;
+    check_boxes_make(&bs, b, 9, false);
+    bs.hits = false; /* ghosts: the ray is asked about every box on its way */
     int log[64];
-    int n = trace_log(&bi, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log);
+    int n = trace_log(&bs, make_ray(v3(-2, -0.5, -0.5), v3(1, 0, 0)), log);
     cr_assert_eq(n, 3, "%d tests for three items", n);
     cr_assert(log[0] == 0 && log[1] == 8 && log[2] == 1);
 }

@@ -1,6 +1,10 @@
 /* accel_check.h · test support for the acceleration lessons (08, 09, 10)
  *
- * Included only by *_test.c files, after <criterion/criterion.h>.  Every
+ * Included only by *_test.c files, after <criterion/criterion.h>, as
+ * "accel_check.h": the Makefile compiles tests with -Itests/support.  It
+ * lives with the tests, not in a lesson folder, so an exercise holds only
+ * what a student writes and reads; the student's tree (tools/student-release)
+ * and the Gradescope zip (tools/autograder) carry tests/support/.  Every
  * structure must answer exactly as the linear search does (common/accel.h:
  * the smallest t, ties to the lowest item), so the check is strict: the same
  * item and the bit-identical t for every ray, and the same any-hit answer.
@@ -27,7 +31,10 @@
  *   check_boxes_make(bs, solids, n, pad), check_box3(x0, y0, z0, x1, y1, z1)
  *        items that are solid boxes (n <= CHECK_MAX_BOXES), for scenes whose
  *        every t is known by hand; pad false gives the structure the boxes
- *        themselves instead of padded ones
+ *        themselves instead of padded ones.  bs->log[0 .. bs->nlog-1] lists
+ *        the items a structure asked about, in order; bs->hits = false makes
+ *        every box a ghost that is never hit, so a ray is asked about each
+ *        box on its way (the order a structure visits its leaves in)
  */
 #ifndef RT_ACCEL_CHECK_H
 #define RT_ACCEL_CHECK_H
@@ -250,18 +257,27 @@ static inline const accel_items *check_scene_stadium(check_scene *cs, uint64_t s
 /* Items that are boxes, hit where the ray enters them, or leaves them when
  * it starts inside (a hollow box).  Their accel box is the box widened by
  * accel_pad as the contract asks, or (pad false) the box itself, for the
- * tests that need a ray lying exactly in a face of a node. */
+ * tests that need a ray lying exactly in a face of a node.  The test logs
+ * every item it is asked about. */
 #define CHECK_MAX_BOXES 128
+#define CHECK_MAX_LOG 64
 typedef struct {
     aabb solid[CHECK_MAX_BOXES]; /* the geometry */
     aabb box[CHECK_MAX_BOXES];   /* what the structure sees */
+    bool hits;                   /* false: ghosts, asked about but never hit */
+    int log[CHECK_MAX_LOG];      /* the items asked about, in order (the first CHECK_MAX_LOG) */
+    int nlog;
     accel_items items;
 } check_boxes;
 
 static inline bool check_box_test(const void *ctx, int item, ray r, double t_min, double t_max, accel_hit *ah, stats *st)
 {
-    const check_boxes *bs = ctx;
+    check_boxes *bs = (check_boxes *)ctx; /* the test's own, writable object: the log */
     st->c[ST_ISECT_TESTS]++;
+    if (bs->nlog < CHECK_MAX_LOG)
+        bs->log[bs->nlog++] = item;
+    if (!bs->hits)
+        return false;
     double t0 = -INFINITY, t1 = INFINITY;
     if (!slab_clip(bs->solid[item], r.o, v3(1 / r.d.x, 1 / r.d.y, 1 / r.d.z), &t0, &t1))
         return false;
@@ -286,6 +302,8 @@ static inline const accel_items *check_boxes_make(check_boxes *bs, const aabb *s
         bs->box[i] = pad ? accel_pad(solids[i], all) : solids[i];
         bounds = aabb_union(bounds, bs->box[i]);
     }
+    bs->hits = true;
+    bs->nlog = 0;
     bs->items = (accel_items){.n = n, .box = bs->box, .test = check_box_test, .ctx = bs, .bounds = bounds};
     return &bs->items;
 }

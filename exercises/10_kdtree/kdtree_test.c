@@ -1,8 +1,8 @@
 /* Known answers for kdtree.c: the SAH of a cut worked out by hand, trees
  * over hand-made boxes whose every cut is derived below, the regions of the
  * leaves against their items' boxes, the order in which a ray meets the
- * leaves, and the exact agreement with the linear search on random,
- * flat, clustered and tiny scenes. */
+ * leaves, the tie rule at a split, and the exact agreement with the linear
+ * search on random, flat, clustered and tiny scenes. */
 #include <criterion/criterion.h>
 #include <math.h>
 #include <string.h>
@@ -359,6 +359,51 @@ Test(kdtree, item_in_several_leaves_is_tested_once)
     int n = trace_log(&bs, &p, make_ray(v3(-5, -0.45, 0), v3(1, 0, 0)), log);
     cr_assert_eq(n, 3, "%d tests for three items", n);
     cr_assert(log[0] == 0 && log[1] == 2 && log[2] == 1);
+}
+
+/* One ray through a kd-tree over bs (Wald & Havran's costs), asked for the
+ * nearest hit and for any hit: the nearest hit's item (-1: none), its t. */
+static int hit_both_ways(check_boxes *bs, ray r, double *t)
+{
+    kdtree_params p = wald_havran();
+    accel_method m = kdtree_method;
+    m.params = &p;
+    accel a;
+    cr_assert_eq(accel_build(&m, &bs->items, &a), 0);
+    stats st;
+    memset(&st, 0, sizeof st);
+    hit h;
+    int item = accel_nearest(&a, r, 1e-9, INFINITY, &h, &st) ? h.prim : -1;
+    *t = item >= 0 ? h.t : INFINITY;
+    cr_assert_eq(accel_any(&a, r, 1e-9, INFINITY, &st), item >= 0, "any-hit and nearest disagree");
+    accel_free(&a);
+    return item;
+}
+
+Test(kdtree, a_child_the_ray_touches_only_at_an_end_of_its_stretch_is_visited)
+{
+    /* The two-box tree (root cut x = -1.5, A below it) and rays through A's
+     * edge x = -1.5, y = 0.5, which lies on the root's plane and on the
+     * root's face y = 0.5.  (Unpadded boxes: a padded A would reach across
+     * the plane and be listed on both sides; the rule must not rely on it.)
+     *
+     * From (0.5, -1.5) along (-1, 1): the ray enters the root at t = 1
+     * (y = -0.5) above the plane and leaves it at t = 2 (y = 0.5), where it
+     * also meets the plane: t_split = (-1.5 - 0.5) / -1 = 2 = t1.  It hits A
+     * there, at its edge, so the far child below must be visited on the
+     * stretch [2, 2]: only t_split > t1 rules it out, not t_split >= t1.
+     *
+     * From (-2.5, 1.5) along (1, -1): the same edge, where the ray enters
+     * the root (t = 1) and meets the plane (t_split = 1 = t0) before going
+     * on above it: the near child below, on [1, 1], holds A. */
+    const aabb b[] = {check_box3(-2.5, -.5, -.5, -1.5, .5, .5), check_box3(1.5, -.5, -.5, 2.5, .5, .5)};
+    check_boxes bs;
+    check_boxes_make(&bs, b, 2, false);
+    double t;
+    cr_assert_eq(hit_both_ways(&bs, make_ray(v3(0.5, -1.5, 0), v3(-1, 1, 0)), &t), 0, "leaving at the plane");
+    cr_assert_eq(t, 2);
+    cr_assert_eq(hit_both_ways(&bs, make_ray(v3(-2.5, 1.5, 0), v3(1, -1, 0)), &t), 0, "entering at the plane");
+    cr_assert_eq(t, 1);
 }
 
 /* ---------------------------------------------------------------- agreement with brute force */

@@ -245,6 +245,12 @@ int accel_apply_options(const accel_cli *c, const accel_method *const *methods, 
     return 2;
 }
 
+void accel_info_tree_shape(accel_info *info, int max_depth, int n_items)
+{
+    snprintf(info->shape, sizeof info->shape, "%ld leaves (%ld empty), depth %d of %d, %.2f refs per item",
+             info->leaves, info->empty, info->depth, max_depth, n_items ? (double)info->refs / n_items : 0.0);
+}
+
 int accel_info_json(const accel *a, double trace_s, const stats *st, char *buf, size_t n)
 {
     double rays = (double)st->c[ST_QUERIES];

@@ -84,6 +84,11 @@
  *   accel_alloc(bytes)   memory for big arrays (free() releases it): cache
  *                        line aligned, and in huge pages where the system
  *                        offers them (see below)
+ *   accel_info_add_leaf(info, n, depth)   a tree's builder counts a leaf of
+ *                        n items at `depth` into the figures (leaves, empty
+ *                        leaves, references, deepest level)
+ *   accel_info_tree_shape(info, max_depth, n_items)   info->shape of such a
+ *                        tree: "L leaves (E empty), depth D of MAX, R refs per item"
  */
 #ifndef RT_ACCEL_H
 #define RT_ACCEL_H
@@ -144,6 +149,16 @@ typedef struct {
     double cost;     /* the structure's own cost estimate (SAH), 0 when none */
     char shape[96];  /* e.g. "40 x 30 x 20 cells"; may be empty */
 } accel_info;
+
+static inline void accel_info_add_leaf(accel_info *info, long n, int depth)
+{
+    info->leaves++;
+    info->empty += n == 0;
+    info->refs += n;
+    if (depth > info->depth)
+        info->depth = depth;
+}
+void accel_info_tree_shape(accel_info *info, int max_depth, int n_items);
 
 typedef struct accel_method {
     const char *name;  /* as --accel spells it */

@@ -28,6 +28,7 @@
 #include <xmmintrin.h>
 #endif
 
+#include "09_bvh/bvh.h" /* bvh_float_down, bvh_float_up */
 #include "rtbench.h"
 
 static double now_s(void)
@@ -127,29 +128,17 @@ static void free_items(embree_items *e)
 
 /* ---------------------------------------------------------------- user items: our own tests */
 
-static float round_down(double x)
-{
-    float f = (float)x;
-    return (double)f > x ? nextafterf(f, -INFINITY) : f;
-}
-
-static float round_up(double x)
-{
-    float f = (float)x;
-    return (double)f < x ? nextafterf(f, INFINITY) : f;
-}
-
 static void user_bounds(const struct RTCBoundsFunctionArguments *args)
 {
     const embree_items *e = args->geometryUserPtr;
     aabb b = e->items->box[e->user_item[args->primID]];
     struct RTCBounds *o = args->bounds_o;
-    o->lower_x = round_down(b.lo.x);
-    o->lower_y = round_down(b.lo.y);
-    o->lower_z = round_down(b.lo.z);
-    o->upper_x = round_up(b.hi.x);
-    o->upper_y = round_up(b.hi.y);
-    o->upper_z = round_up(b.hi.z);
+    o->lower_x = bvh_float_down(b.lo.x); /* rounded outward: the box still holds the item */
+    o->lower_y = bvh_float_down(b.lo.y);
+    o->lower_z = bvh_float_down(b.lo.z);
+    o->upper_x = bvh_float_up(b.hi.x);
+    o->upper_y = bvh_float_up(b.hi.y);
+    o->upper_z = bvh_float_up(b.hi.z);
 }
 
 /* rtcIntersect1 calls this with one ray (N = 1). */
@@ -185,6 +174,17 @@ static void user_occluded(const struct RTCOccludedFunctionNArguments *args)
 
 /* ---------------------------------------------------------------- the scene */
 
+/* Builds geometry g at high quality, hands it to the scene and lets go of
+ * our reference; its ID in the scene. */
+static unsigned attach(RTCScene rscene, RTCGeometry g)
+{
+    rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
+    rtcCommitGeometry(g);
+    unsigned id = rtcAttachGeometry(rscene, g);
+    rtcReleaseGeometry(g);
+    return id;
+}
+
 /* Attaches the geometries; returns their IDs in geom[0..2] (triangles,
  * spheres, user; RTC_INVALID_GEOMETRY_ID for an empty one). */
 static int add_geometries(RTCDevice device, RTCScene rscene, const scene *s, embree_items *e, unsigned geom[3])
@@ -204,10 +204,7 @@ static int add_geometries(RTCDevice device, RTCScene rscene, const scene *s, emb
             v[3 * k + 2] = (float)s->verts[k].z;
         }
         memcpy(idx, e->tri_index, 3 * sizeof *idx * (size_t)e->ntris);
-        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
-        rtcCommitGeometry(g);
-        geom[0] = rtcAttachGeometry(rscene, g);
-        rtcReleaseGeometry(g);
+        geom[0] = attach(rscene, g);
     }
     if (e->nspheres > 0) {
         RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
@@ -222,10 +219,7 @@ static int add_geometries(RTCDevice device, RTCScene rscene, const scene *s, emb
             v[4 * k + 2] = (float)p->u.sphere.center.z;
             v[4 * k + 3] = (float)p->u.sphere.radius;
         }
-        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
-        rtcCommitGeometry(g);
-        geom[1] = rtcAttachGeometry(rscene, g);
-        rtcReleaseGeometry(g);
+        geom[1] = attach(rscene, g);
     }
     if (e->nusers > 0) {
         RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
@@ -234,10 +228,7 @@ static int add_geometries(RTCDevice device, RTCScene rscene, const scene *s, emb
         rtcSetGeometryBoundsFunction(g, user_bounds, NULL);
         rtcSetGeometryIntersectFunction(g, user_intersect);
         rtcSetGeometryOccludedFunction(g, user_occluded);
-        rtcSetGeometryBuildQuality(g, RTC_BUILD_QUALITY_HIGH);
-        rtcCommitGeometry(g);
-        geom[2] = rtcAttachGeometry(rscene, g);
-        rtcReleaseGeometry(g);
+        geom[2] = attach(rscene, g);
     }
     return rtcGetDeviceError(device) != RTC_ERROR_NONE;
 }

@@ -8,7 +8,8 @@
  *            only from t_split on, and stops at the first leaf whose stretch
  *            of the ray holds its best hit
  * Slides:    "kd-Trees", "Surface Area Heuristic", "kd-Tree Traversal"
- * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes)
+ * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes),
+ *            09_bvh (bvh_float_down, bvh_float_up)
  * New:       kdtree_method, kdtree_sah_cost()
  *
  * Build: Wald & Havran 2006, section 4's O(N log² N) algorithm: at every
@@ -28,12 +29,12 @@
 #include "kdtree.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "08_grid/grid.h" /* grid_search: mailboxes, one walk for both searches */
 #include "08_grid/slab.h"
+#include "09_bvh/bvh.h" /* bvh_float_down, bvh_float_up */
 
 kdtree_params kdtree_default_params(void)
 {
@@ -88,20 +89,9 @@ double kdtree_sah_cost(aabb node, int axis, double split, int n_left, int n_righ
 
 /* ---------------------------------------------------------------- building */
 
-/* An item's box rounded outward to float, the type of a split. */
+/* An item's box rounded outward to float, the type of a split (stage 09's
+ * bvh_float_down and bvh_float_up). */
 typedef struct { float lo[3], hi[3]; } fbox;
-
-static float float_down(double x)
-{
-    float f = (float)x;
-    return (double)f > x ? nextafterf(f, -INFINITY) : f;
-}
-
-static float float_up(double x)
-{
-    float f = (float)x;
-    return (double)f < x ? nextafterf(f, INFINITY) : f;
-}
 
 /* A sweep event.  At one position the ends come first, then the planar
  * boxes, then the starts (Wald & Havran, section 4.2). */
@@ -226,11 +216,7 @@ static void make_leaf(builder *b, int node, const int *idx, int n, aabb box, int
     memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
     b->nodes[node] = (kd_node){.u.first = (uint32_t)b->nrefs, .bits = 3u | (uint32_t)n << 2};
     b->nrefs += n;
-    b->info->leaves++;
-    b->info->empty += n == 0;
-    b->info->refs += n;
-    if (depth > b->info->depth)
-        b->info->depth = depth;
+    accel_info_add_leaf(b->info, n, depth);
     b->cost += b->p->cost_intersect * n * aabb_area(box) / b->root_area;
 }
 
@@ -304,8 +290,8 @@ static void *kd_build(const accel_items *items, const void *params, accel_info *
     }
     for (int i = 0; i < n; i++) {
         const aabb *bx = &items->box[i];
-        fb[i] = (fbox){{float_down(bx->lo.x), float_down(bx->lo.y), float_down(bx->lo.z)},
-                       {float_up(bx->hi.x), float_up(bx->hi.y), float_up(bx->hi.z)}};
+        fb[i] = (fbox){{bvh_float_down(bx->lo.x), bvh_float_down(bx->lo.y), bvh_float_down(bx->lo.z)},
+                       {bvh_float_up(bx->hi.x), bvh_float_up(bx->hi.y), bvh_float_up(bx->hi.z)}};
         all[i] = i;
     }
     kd->box = items->bounds;
@@ -333,8 +319,7 @@ done:
     kd->nrefs = b.nrefs;
     info->nodes = b.nnodes;
     info->cost = b.cost;
-    snprintf(info->shape, sizeof info->shape, "%ld leaves (%ld empty), depth %d of %d, %.2f refs per item",
-             info->leaves, info->empty, info->depth, b.max_depth, n ? (double)info->refs / n : 0.0);
+    accel_info_tree_shape(info, b.max_depth, n);
     return kd;
 }
 

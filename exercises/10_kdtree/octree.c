@@ -18,7 +18,6 @@
 #include "octree.h"
 
 #include <math.h>
-#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -109,11 +108,7 @@ static void make_leaf(builder *b, int node, const int *idx, int n, int depth)
     memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
     b->nodes[node] = (oct_node){(uint32_t)b->nrefs, (uint32_t)n};
     b->nrefs += n;
-    b->info->leaves++;
-    b->info->empty += n == 0;
-    b->info->refs += n;
-    if (depth > b->info->depth)
-        b->info->depth = depth;
+    accel_info_add_leaf(b->info, n, depth);
 }
 
 /* Node `node` (already allocated) over `box` with items idx[0 .. n-1]. */
@@ -223,8 +218,7 @@ static void *oct_build(const accel_items *items, const void *params, accel_info 
     o->items = b.refs;
     o->nrefs = b.nrefs;
     info->nodes = b.nnodes;
-    snprintf(info->shape, sizeof info->shape, "%ld leaves (%ld empty), depth %d of %d, %.2f refs per item",
-             info->leaves, info->empty, info->depth, clamped.max_depth, n ? (double)info->refs / n : 0.0);
+    accel_info_tree_shape(info, clamped.max_depth, n);
     return o;
 }
 

@@ -4,7 +4,7 @@
  *            overlap it; a ray visits only the cells it pierces, in order
  *            (3D-DDA), and may stop in the first cell that holds its
  *            nearest hit; a mailbox tests an item once per ray
- * Slides:    "Uniform Grids", "3D-DDA"
+ * Slides:    "Spatial Partitioning: Grid Structure" (3D-DDA), "Grid: Issues"
  * Builds on: common/accel.h (accel_try), slab.c (slab_clip), 07_surfaces
  *            (surfaces_items_make makes the items)
  * New:       grid_resolution(), grid_bin(), grid_dda_start(),

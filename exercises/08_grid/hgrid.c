@@ -3,7 +3,7 @@
  * Teaches:   one cell size cannot suit a scene whose items crowd into a
  *            corner; give each crowded cell a grid of its own, recursively,
  *            and walk the sub-grid over the cell's stretch of the ray
- * Slides:    "Uniform Grids", "3D-DDA" (hierarchical grids)
+ * Slides:    "Hierarchical Grids", "Grid: Issues" (the teapot in a stadium)
  * Builds on: grid.c (grid_resolution, grid_bin, grid_dda_start,
  *            grid_dda_next, mailboxes), common/accel.h
  * New:       hgrid_method

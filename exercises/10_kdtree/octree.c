@@ -4,7 +4,7 @@
  *            centre into eight, and an item goes into every child its box
  *            touches; a ray crosses at most four of the eight children, in
  *            the order of the t's where it meets the three mid-planes
- * Slides:    "Octrees", "kd-Tree Traversal"
+ * Slides:    "Octree", "Kd-Tree Traversal" (front to back, as the kd-tree)
  * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes)
  * New:       octree_method
  *

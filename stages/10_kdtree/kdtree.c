@@ -7,7 +7,7 @@
  *            the child on its own side of the plane first and the other one
  *            only from t_split on, and stops at the first leaf whose stretch
  *            of the ray holds its best hit
- * Slides:    "kd-Trees", "Surface Area Heuristic", "kd-Tree Traversal"
+ * Slides:    "BSP- and Kd-Trees", "Kd-Tree Traversal" (the surface area heuristic is not in the lecture)
  * Builds on: common/accel.h (items, the tie rule), 08_grid/slab.h (slab_clip), 08_grid (grid_search, mailboxes),
  *            09_bvh (bvh_float_down, bvh_float_up)
  * New:       kdtree_method, kdtree_sah_cost()

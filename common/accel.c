@@ -266,3 +266,11 @@ int accel_info_json(const accel *a, double trace_s, const stats *st, char *buf, 
                      (double)st->c[ST_ISECT_TESTS] * per, (double)st->c[ST_TRAVERSAL_STEPS] * per);
     return k >= 0 && (size_t)k < n ? 0 : -1;
 }
+
+void accel_offer_add(accel_offer *o, const accel_method *m, const void *params)
+{
+    if (o->nmethods < ACCEL_OFFER_MAX_METHODS) {
+        o->methods[o->nmethods] = *m;
+        o->methods[o->nmethods++].params = params;
+    }
+}

@@ -261,4 +261,19 @@ int accel_apply_options(const accel_cli *c, const accel_method *const *methods, 
                         const char *program, const accel_method **out);
 int accel_info_json(const accel *a, double trace_s, const stats *st, char *buf, size_t n);
 
+/* What a stage offers --accel: its structures, in order (the last is what
+ * auto picks), and their lessons' options.  Each structure's lesson has an
+ * X_offer(o) that appends both (its parameters live in the lesson: one
+ * program, one set of options); accel_offer_add is their common half. */
+#define ACCEL_OFFER_MAX_METHODS 8
+#define ACCEL_OFFER_MAX_OPTIONS 32
+typedef struct {
+    cli_option options[ACCEL_OFFER_MAX_OPTIONS];
+    int noptions;
+    accel_method methods[ACCEL_OFFER_MAX_METHODS];
+    int nmethods;
+} accel_offer;
+/* Appends method m with its parameters. */
+void accel_offer_add(accel_offer *o, const accel_method *m, const void *params);
+
 #endif

@@ -406,3 +406,10 @@ static bool grid_any(const void *structure, const accel_items *items, ray r, dou
 }
 
 const accel_method grid_method = {"grid", "08_grid", grid_build, grid_nearest, grid_any, grid_destroy, NULL};
+
+void grid_offer(accel_offer *o)
+{
+    static grid_params p; /* one program, one set of options */
+    o->noptions = grid_add_options(o->options, o->noptions, &p);
+    accel_offer_add(o, &grid_method, &p);
+}

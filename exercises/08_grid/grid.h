@@ -87,6 +87,8 @@ typedef struct {
 
 grid_params grid_default_params(void);
 int grid_add_options(cli_option *table, int n, grid_params *p);
+/* grid_method and its options, for --accel (accel_offer, common/accel.h) */
+void grid_offer(accel_offer *o);
 void grid_resolution(grid_res_rule rule, double density, long n_items, aabb box, int res[3]);
 
 extern const accel_method grid_method;

@@ -311,3 +311,10 @@ static bool hgrid_any(const void *structure, const accel_items *items, ray r, do
 
 const accel_method hgrid_method = {"hgrid", "08_grid", hgrid_build, hgrid_nearest, hgrid_any, hgrid_destroy,
                                    NULL};
+
+void hgrid_offer(accel_offer *o)
+{
+    static hgrid_params p; /* one program, one set of options */
+    o->noptions = hgrid_add_options(o->options, o->noptions, &p);
+    accel_offer_add(o, &hgrid_method, &p);
+}

@@ -254,3 +254,10 @@ int bvh_add_options(cli_option *table, int n, bvh_params *p)
                               "SAH cost of an item test, a node visit costing 1 (default 2)", NULL, 0.01, 1000};
     return n;
 }
+
+void bvh_offer(accel_offer *o)
+{
+    static bvh_params p; /* one program, one set of options */
+    o->noptions = bvh_add_options(o->options, o->noptions, &p);
+    accel_offer_add(o, &bvh_method, &p);
+}

@@ -96,6 +96,8 @@ typedef struct {
 bvh_params bvh_default_params(void);
 bvh_params bvh_params_or_default(const void *params);
 int bvh_add_options(cli_option *table, int n, bvh_params *p);
+/* bvh_method and its options, for --accel (accel_offer, common/accel.h) */
+void bvh_offer(accel_offer *o);
 double bvh_sah_cost(const bvh_params *p, double area, double area_left, int n_left, double area_right, int n_right);
 
 extern const accel_method bvh_method, bvh_binary_method, bvh_wide_method;

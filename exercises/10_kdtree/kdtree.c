@@ -401,3 +401,10 @@ static bool kd_any(const void *structure, const accel_items *items, ray r, doubl
 }
 
 const accel_method kdtree_method = {"kdtree", "10_kdtree", kd_build, kd_nearest, kd_any, kd_destroy, NULL};
+
+void kdtree_offer(accel_offer *o)
+{
+    static kdtree_params p; /* one program, one set of options */
+    o->noptions = kdtree_add_options(o->options, o->noptions, &p);
+    accel_offer_add(o, &kdtree_method, &p);
+}

@@ -17,24 +17,11 @@ int main(int argc, char **argv)
 {
     const cli_program program = {"10_kdtree", "kd-trees and octrees: spatial subdivision walked front to back",
                                  RT_SCENE_DIR "/10_kdtree.nff"};
-    cli_option extra[ACCELERATED_MAX_OPTIONS];
-    grid_params gp;
-    hgrid_params hp;
-    bvh_params bp;
-    kdtree_params kp;
-    octree_params op;
-    int n = grid_add_options(extra, 0, &gp);
-    n = hgrid_add_options(extra, n, &hp);
-    n = bvh_add_options(extra, n, &bp);
-    n = kdtree_add_options(extra, n, &kp);
-    n = octree_add_options(extra, n, &op);
-    accel_method grid = grid_method, hgrid = hgrid_method, bvh = bvh_method, kdtree = kdtree_method,
-                 octree = octree_method;
-    grid.params = &gp;
-    hgrid.params = &hp;
-    bvh.params = &bp;
-    kdtree.params = &kp;
-    octree.params = &op;
-    const accel_method *methods[] = {&grid, &hgrid, &bvh, &octree, &kdtree}; /* auto: the kd-tree */
-    return accelerated_main(argc, argv, &program, extra, n, methods, 5);
+    accel_offer offer = {0};
+    grid_offer(&offer);
+    hgrid_offer(&offer);
+    bvh_offer(&offer);
+    octree_offer(&offer);
+    kdtree_offer(&offer);
+    return accelerated_main(argc, argv, &program, &offer); /* auto: the kd-tree */
 }

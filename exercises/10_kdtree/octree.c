@@ -302,3 +302,10 @@ static bool oct_any(const void *structure, const accel_items *items, ray r, doub
 }
 
 const accel_method octree_method = {"octree", "10_kdtree", oct_build, oct_nearest, oct_any, oct_destroy, NULL};
+
+void octree_offer(accel_offer *o)
+{
+    static octree_params p; /* one program, one set of options */
+    o->noptions = octree_add_options(o->options, o->noptions, &p);
+    accel_offer_add(o, &octree_method, &p);
+}

@@ -44,6 +44,8 @@ typedef struct {
 
 octree_params octree_default_params(void);
 int octree_add_options(cli_option *table, int n, octree_params *p);
+/* octree_method and its options, for --accel (accel_offer, common/accel.h) */
+void octree_offer(accel_offer *o);
 
 extern const accel_method octree_method;
 

@@ -16,10 +16,8 @@
 #include "07_surfaces/surfaces.h"
 
 typedef struct {
-    const cli_option *extra;
-    int nextra;
-    const accel_method *const *methods;
-    int nmethods;
+    const accel_offer *offer;
+    const accel_method *methods[ACCEL_OFFER_MAX_METHODS];
     implicit_cli ic;
     accel_cli ac;
     surfaces sf;
@@ -33,8 +31,8 @@ static int options(void *ctx, cli_option *table, int n)
     accelerated *ac = ctx;
     n = implicit_add_options(table, n, &ac->ic);
     n = accel_add_options(table, n, &ac->ac);
-    for (int i = 0; i < ac->nextra && i < ACCELERATED_MAX_OPTIONS; i++)
-        table[n++] = ac->extra[i];
+    for (int i = 0; i < ac->offer->noptions && n < TREE_MAIN_MAX_OPTIONS; i++)
+        table[n++] = ac->offer->options[i];
     return n;
 }
 
@@ -61,7 +59,7 @@ static int prepare(void *ctx, scene *s, tracer *tr, const cli_common *opt, const
         return 1;
     }
     const accel_method *method;
-    int bad = accel_apply_options(&ac->ac, ac->methods, ac->nmethods, ac->it.items.n, program, &method);
+    int bad = accel_apply_options(&ac->ac, ac->methods, ac->offer->nmethods, ac->it.items.n, program, &method);
     if (bad == 0)
         bad = accel_build(method, &ac->it.items, &ac->a);
     if (bad != 0) {
@@ -90,10 +88,11 @@ static void cleanup(void *ctx)
     }
 }
 
-int accelerated_main(int argc, char **argv, const cli_program *program, const cli_option *extra, int nextra,
-                     const accel_method *const *methods, int nmethods)
+int accelerated_main(int argc, char **argv, const cli_program *program, const accel_offer *offer)
 {
-    accelerated ac = {.extra = extra, .nextra = nextra, .methods = methods, .nmethods = nmethods};
+    accelerated ac = {.offer = offer};
+    for (int i = 0; i < offer->nmethods; i++)
+        ac.methods[i] = &offer->methods[i];
     const tree_stage stage = {.kinds = PRIM_ALL_KINDS, .options = options, .apply = apply, .prepare = prepare,
                               .figures = figures, .cleanup = cleanup, .ctx = &ac};
     return tree_main(argc, argv, program, &stage);

@@ -44,6 +44,8 @@ typedef struct {
 
 hgrid_params hgrid_default_params(void);
 int hgrid_add_options(cli_option *table, int n, hgrid_params *p);
+/* hgrid_method and its options, for --accel (accel_offer, common/accel.h) */
+void hgrid_offer(accel_offer *o);
 
 extern const accel_method hgrid_method;
 

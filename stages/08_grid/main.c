@@ -13,14 +13,8 @@ int main(int argc, char **argv)
 {
     const cli_program program = {"08_grid", "acceleration by uniform and hierarchical grids",
                                  RT_SCENE_DIR "/08_grid.nff"};
-    cli_option extra[ACCELERATED_MAX_OPTIONS];
-    grid_params gp;
-    hgrid_params hp;
-    int n = grid_add_options(extra, 0, &gp);
-    n = hgrid_add_options(extra, n, &hp);
-    accel_method grid = grid_method, hgrid = hgrid_method;
-    grid.params = &gp;
-    hgrid.params = &hp;
-    const accel_method *methods[] = {&hgrid, &grid}; /* auto: the uniform grid */
-    return accelerated_main(argc, argv, &program, extra, n, methods, 2);
+    accel_offer offer = {0};
+    hgrid_offer(&offer);
+    grid_offer(&offer);
+    return accelerated_main(argc, argv, &program, &offer); /* auto: the uniform grid */
 }

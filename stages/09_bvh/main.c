@@ -16,17 +16,9 @@ int main(int argc, char **argv)
 {
     const cli_program program = {"09_bvh", "bounding volume hierarchies with the surface area heuristic",
                                  RT_SCENE_DIR "/09_bvh.nff.xz"};
-    cli_option extra[ACCELERATED_MAX_OPTIONS];
-    grid_params gp;
-    hgrid_params hp;
-    bvh_params bp;
-    int n = grid_add_options(extra, 0, &gp);
-    n = hgrid_add_options(extra, n, &hp);
-    n = bvh_add_options(extra, n, &bp);
-    accel_method grid = grid_method, hgrid = hgrid_method, bvh = bvh_method;
-    grid.params = &gp;
-    hgrid.params = &hp;
-    bvh.params = &bp;
-    const accel_method *methods[] = {&grid, &hgrid, &bvh}; /* auto: the BVH */
-    return accelerated_main(argc, argv, &program, extra, n, methods, 3);
+    accel_offer offer = {0};
+    grid_offer(&offer);
+    hgrid_offer(&offer);
+    bvh_offer(&offer);
+    return accelerated_main(argc, argv, &program, &offer); /* auto: the BVH */
 }

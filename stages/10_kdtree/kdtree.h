@@ -53,6 +53,8 @@ typedef struct {
 
 kdtree_params kdtree_default_params(void);
 int kdtree_add_options(cli_option *table, int n, kdtree_params *p);
+/* kdtree_method and its options, for --accel (accel_offer, common/accel.h) */
+void kdtree_offer(accel_offer *o);
 double kdtree_sah_cost(aabb node, int axis, double split, int n_left, int n_right, const kdtree_params *p);
 
 extern const accel_method kdtree_method;

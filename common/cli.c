@@ -112,6 +112,26 @@ const char *cli_option_value(int argc, char **argv, int *i, const char *name, bo
     return argv[++*i];
 }
 
+int cli_tool_usage_error(const cli_tool *t, const char *message, const char *arg)
+{
+    fprintf(stderr, "%s: %s%s\n%s", t->name, message, arg, t->usage);
+    return 2;
+}
+
+int cli_tool_other(const cli_tool *t, const char *arg, bool missing)
+{
+    if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
+        fputs(t->usage, stdout);
+        fputs(t->help, stdout);
+        return 0;
+    }
+    if (missing)
+        return cli_tool_usage_error(t, "missing value after ", arg);
+    if (arg[0] == '-' && arg[1] != '\0')
+        return cli_tool_usage_error(t, "unknown option ", arg);
+    return -1;
+}
+
 /* ---------------------------------------------------------------- suggestions */
 
 /* The optimal string alignment distance (Damerau-Levenshtein without

@@ -106,7 +106,15 @@ int cli_edit_distance(const char *a, const char *b);
 /* The number of online cores (at least 1). */
 int cli_default_threads(void);
 
-/* Helpers for the tools' own command lines (imgdiff, imgztest):
+/* Helpers for the tools' own command lines (imgdiff, imgztest, mkmesh):
+ *   cli_tool: the tool's name, its usage line and its help text.
+ *   cli_tool_usage_error(t, message, arg): prints "name: message arg" and
+ *        the usage line on stderr; returns 2 (bad usage).
+ *   cli_tool_other(t, arg, missing): for an argument that none of the
+ *        tool's options took: --help (or -h) prints the usage and the help
+ *        on stdout and returns 0; a missing value (missing, from
+ *        cli_option_value) or an unknown option is a usage error (2);
+ *        anything else returns -1: a positional argument, the caller's.
  *   cli_parse_long / cli_parse_double: the whole string is a number within
  *        [lo, hi] (doubles also finite); writes *out and returns true.
  *   cli_option_value(argc, argv, &i, "--name", &missing): the value of
@@ -116,5 +124,10 @@ int cli_default_threads(void);
 bool cli_parse_long(const char *s, long lo, long hi, long *out);
 bool cli_parse_double(const char *s, double lo, double hi, double *out);
 const char *cli_option_value(int argc, char **argv, int *i, const char *name, bool *missing);
+typedef struct {
+    const char *name, *usage, *help;
+} cli_tool;
+int cli_tool_usage_error(const cli_tool *t, const char *message, const char *arg);
+int cli_tool_other(const cli_tool *t, const char *arg, bool missing);
 
 #endif

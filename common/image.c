@@ -393,6 +393,16 @@ static int read_png(FILE *fp, image *img, char *why, size_t len)
     return status;
 }
 
+int image_write_free(image *img, const char *path)
+{
+    char err[512];
+    int status = image_write(img, path, err, sizeof err);
+    if (status != 0)
+        fprintf(stderr, "%s\n", err);
+    image_free(img);
+    return status != 0;
+}
+
 int image_read(const char *path, image *img, char *err, size_t errlen)
 {
     char why[160];

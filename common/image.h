@@ -17,6 +17,10 @@
  *   image_free(img)           releases it (safe on a zeroed image)
  *   image_get/image_set       one pixel
  *   image_write(img, path, err, errlen), image_read(path, img, err, errlen)
+ *   image_write_free(img, path)
+ *                             image_write, its message (if any) on stderr, then
+ *                             image_free(img): for a tool's one extra picture;
+ *                             0, or 1 when it was not written
  *   image_check_path(path, err, errlen)
  *                             whether image_write could write path now: a known
  *                             extension and a writable folder (atomic_check);
@@ -51,6 +55,7 @@ static inline void image_set(image *img, int x, int y, vec3 c)
 }
 
 int image_write(const image *img, const char *path, char *err, size_t errlen);
+int image_write_free(image *img, const char *path);
 int image_read(const char *path, image *img, char *err, size_t errlen);
 int image_check_path(const char *path, char *err, size_t errlen);
 unsigned char image_to_srgb8(float linear);

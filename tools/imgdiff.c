@@ -44,14 +44,7 @@ typedef struct {
     bool quiet;
 } options;
 
-static int usage_error(const char *message, const char *arg)
-{
-    fprintf(stderr, "imgdiff: %s%s\n%s", message, arg, USAGE);
-    return 2;
-}
-
-
-
+static const cli_tool TOOL = {"imgdiff", USAGE, HELP};
 
 /* Options may come before, between or after the two images.  Returns -1 to
  * go on, otherwise the exit status (0 after --help, 2 on a mistake). */
@@ -61,37 +54,32 @@ static int parse_options(int argc, char **argv, options *opt)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *value;
         bool missing = false;
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(USAGE, stdout);
-            fputs(HELP, stdout);
-            return 0;
-        } else if (strcmp(arg, "--quiet") == 0) {
+        int done;
+        if (strcmp(arg, "--quiet") == 0) {
             opt->quiet = true;
         } else if ((value = cli_option_value(argc, argv, &i, "--tol", &missing))) {
             long tol;
             if (!cli_parse_long(value, 0, 255, &tol))
-                return usage_error("--tol wants a whole number 0..255, not ", value);
+                return cli_tool_usage_error(&TOOL, "--tol wants a whole number 0..255, not ", value);
             opt->rules.tol = (int)tol;
         } else if ((value = cli_option_value(argc, argv, &i, "--max-frac", &missing))) {
             if (!cli_parse_double(value, 0, 1, &opt->rules.max_frac))
-                return usage_error("--max-frac wants a number 0..1, not ", value);
+                return cli_tool_usage_error(&TOOL, "--max-frac wants a number 0..1, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--far-tol", &missing))) {
             long tol;
             if (!cli_parse_long(value, 0, 255, &tol))
-                return usage_error("--far-tol wants a whole number 0..255, not ", value);
+                return cli_tool_usage_error(&TOOL, "--far-tol wants a whole number 0..255, not ", value);
             opt->rules.far_tol = (int)tol;
         } else if ((value = cli_option_value(argc, argv, &i, "--max-far-frac", &missing))) {
             if (!cli_parse_double(value, 0, 1, &opt->rules.max_far_frac))
-                return usage_error("--max-far-frac wants a number 0..1, not ", value);
+                return cli_tool_usage_error(&TOOL, "--max-far-frac wants a number 0..1, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--far-min", &missing))) {
             if (!cli_parse_long(value, 0, 1L << 40, &opt->rules.far_min))
-                return usage_error("--far-min wants a whole number >= 0, not ", value);
+                return cli_tool_usage_error(&TOOL, "--far-min wants a whole number >= 0, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--heatmap", &missing))) {
             opt->heatmap = value;
-        } else if (missing) {
-            return usage_error("missing value after ", arg);
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            return usage_error("unknown option ", arg);
+        } else if ((done = cli_tool_other(&TOOL, arg, missing)) >= 0) {
+            return done;
         } else if (positional == 0) {
             opt->a = arg;
             positional++;
@@ -99,11 +87,11 @@ static int parse_options(int argc, char **argv, options *opt)
             opt->ref = arg;
             positional++;
         } else {
-            return usage_error("too many images: ", arg);
+            return cli_tool_usage_error(&TOOL, "too many images: ", arg);
         }
     }
     if (positional != 2)
-        return usage_error("two images are needed", "");
+        return cli_tool_usage_error(&TOOL, "two images are needed", "");
     return -1;
 }
 
@@ -124,17 +112,12 @@ static void report(const options *opt, const imgcmp_result *r, const image *a, c
 
 static int write_heatmap(const options *opt, const image *a, const image *ref)
 {
-    char err[512];
     image heat = {0};
     if (imgcmp_heatmap(a, ref, &heat) != 0) {
         fprintf(stderr, "%s: cannot make a heat map (sizes differ or out of memory)\n", opt->heatmap);
         return 1;
     }
-    int status = image_write(&heat, opt->heatmap, err, sizeof err);
-    if (status != 0)
-        fprintf(stderr, "%s\n", err);
-    image_free(&heat);
-    return status != 0;
+    return image_write_free(&heat, opt->heatmap);
 }
 
 int main(int argc, char **argv)

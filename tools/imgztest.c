@@ -51,11 +51,7 @@ typedef struct {
     bool quiet;
 } options;
 
-static int usage_error(const char *message, const char *arg)
-{
-    fprintf(stderr, "imgztest: %s%s\n%s", message, arg, USAGE);
-    return 2;
-}
+static const cli_tool TOOL = {"imgztest", USAGE, HELP};
 
 /* A whole number from lo to a billion. */
 static bool parse_int(const char *s, int lo, int *out)
@@ -87,44 +83,39 @@ static int parse_options(int argc, char **argv, options *opt)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *value;
         bool missing = false;
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(USAGE, stdout);
-            fputs(HELP, stdout);
-            return 0;
-        } else if (strcmp(arg, "--quiet") == 0) {
+        int done;
+        if (strcmp(arg, "--quiet") == 0) {
             opt->quiet = true;
         } else if ((value = cli_option_value(argc, argv, &i, "--n", &missing))) {
             if (!parse_int(value, 1, &opt->n))
-                return usage_error("--n wants a whole number >= 1, not ", value);
+                return cli_tool_usage_error(&TOOL, "--n wants a whole number >= 1, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--ref-n", &missing))) {
             if (!parse_int(value, 2, &opt->ref_n))
-                return usage_error("--ref-n wants a whole number >= 2, not ", value);
+                return cli_tool_usage_error(&TOOL, "--ref-n wants a whole number >= 2, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--test-var", &missing))) {
             opt->test_var = value;
         } else if ((value = cli_option_value(argc, argv, &i, "--alpha", &missing))) {
             if (!parse_number(value, 0, 1, true, &opt->params.alpha))
-                return usage_error("--alpha wants a number between 0 and 1, not ", value);
+                return cli_tool_usage_error(&TOOL, "--alpha wants a number between 0 and 1, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--min-pass", &missing))) {
             if (!parse_number(value, 0, 1, false, &opt->params.min_pass_fraction))
-                return usage_error("--min-pass wants a number 0..1, not ", value);
+                return cli_tool_usage_error(&TOOL, "--min-pass wants a number 0..1, not ", value);
         } else if ((value = cli_option_value(argc, argv, &i, "--zmap", &missing))) {
             opt->zmap = value;
-        } else if (missing) {
-            return usage_error("missing value after ", arg);
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            return usage_error("unknown option ", arg);
+        } else if ((done = cli_tool_other(&TOOL, arg, missing)) >= 0) {
+            return done;
         } else if (count < 3) {
             *positional[count++] = arg;
         } else {
-            return usage_error("too many images: ", arg);
+            return cli_tool_usage_error(&TOOL, "too many images: ", arg);
         }
     }
     if (count != 3)
-        return usage_error("three images are needed: TEST REF REFVAR", "");
+        return cli_tool_usage_error(&TOOL, "three images are needed: TEST REF REFVAR", "");
     if (opt->n == 0 || opt->ref_n == 0)
-        return usage_error("--n and --ref-n are needed", "");
+        return cli_tool_usage_error(&TOOL, "--n and --ref-n are needed", "");
     if (opt->test_var && opt->n < 2)
-        return usage_error("--test-var needs --n 2 or more: one sample has no variance", "");
+        return cli_tool_usage_error(&TOOL, "--test-var needs --n 2 or more: one sample has no variance", "");
     return -1;
 }
 
@@ -154,17 +145,12 @@ static void report(const options *opt, const imgcmp_ztest_result *r, image *cons
 
 static int write_zmap(const options *opt, const imgcmp_estimate *test, const imgcmp_estimate *ref)
 {
-    char err[512];
     image map = {0};
     if (imgcmp_zmap(test, ref, &opt->params, &map) != 0) {
         fprintf(stderr, "%s: cannot make a z map (out of memory)\n", opt->zmap);
         return 1;
     }
-    int status = image_write(&map, opt->zmap, err, sizeof err);
-    if (status != 0)
-        fprintf(stderr, "%s\n", err);
-    image_free(&map);
-    return status != 0;
+    return image_write_free(&map, opt->zmap);
 }
 
 int main(int argc, char **argv)

@@ -341,11 +341,7 @@ static int write_glb(const char *path, const mesh *m, const float *normals, char
 
 /* ---------------------------------------------------------------- main */
 
-static int usage_error(const char *message, const char *arg)
-{
-    fprintf(stderr, "mkmesh: %s%s\n%s", message, arg, USAGE);
-    return 2;
-}
+static const cli_tool TOOL = {"mkmesh", USAGE, HELP};
 
 int main(int argc, char **argv)
 {
@@ -357,37 +353,32 @@ int main(int argc, char **argv)
     for (int i = 1; i < argc; i++) {
         const char *arg = argv[i], *value;
         bool missing = false;
-        if (strcmp(arg, "--help") == 0 || strcmp(arg, "-h") == 0) {
-            fputs(USAGE, stdout);
-            fputs(HELP, stdout);
-            return 0;
-        } else if (strcmp(arg, "--normals") == 0) {
+        int done;
+        if (strcmp(arg, "--normals") == 0) {
             with_normals = true;
         } else if ((value = cli_option_value(argc, argv, &i, "--shape", &missing))) {
             int k = 0;
             while (k < 3 && strcmp(value, SHAPE_NAMES[k]) != 0)
                 k++;
             if (k == 3)
-                return usage_error("--shape wants ball, terrain or ball-on-terrain, not ", value);
+                return cli_tool_usage_error(&TOOL, "--shape wants ball, terrain or ball-on-terrain, not ", value);
             sh = (shape)k;
         } else if ((value = cli_option_value(argc, argv, &i, "--seed", &missing))) {
             if (!cli_parse_long(value, 0, INT32_MAX, &seed))
-                return usage_error("--seed wants a whole number, not ", value);
-        } else if (missing) {
-            return usage_error("missing value after ", arg);
-        } else if (arg[0] == '-' && arg[1] != '\0') {
-            return usage_error("unknown option ", arg);
+                return cli_tool_usage_error(&TOOL, "--seed wants a whole number, not ", value);
+        } else if ((done = cli_tool_other(&TOOL, arg, missing)) >= 0) {
+            return done;
         } else if (n < 0) {
             if (!cli_parse_long(arg, 2, 50000000, &n))
-                return usage_error("N wants a triangle count 2..50000000, not ", arg);
+                return cli_tool_usage_error(&TOOL, "N wants a triangle count 2..50000000, not ", arg);
         } else if (!out) {
             out = arg;
         } else {
-            return usage_error("too many arguments: ", arg);
+            return cli_tool_usage_error(&TOOL, "too many arguments: ", arg);
         }
     }
     if (n < 0 || !out)
-        return usage_error("N and OUT.glb are needed", "");
+        return cli_tool_usage_error(&TOOL, "N and OUT.glb are needed", "");
 
     /* ---------------------------------------------------------------- Make and write */
     mesh m;

@@ -310,3 +310,21 @@ Test(cli, parse_exits_1_on_an_unwritable_output, .exit_code = 1, .init = make_tm
     parse(3, argv, &c, NULL, 0);
     cr_assert_fail("an output in a missing folder was accepted");
 }
+
+static const cli_tool TOOL = {"tool", "usage: tool A\n", "  --help  this text\n"};
+
+Test(cli, a_tools_leftover_argument_is_help_a_mistake_or_positional)
+{
+    cr_redirect_stdout();
+    cr_redirect_stderr();
+    cr_assert_eq(cli_tool_other(&TOOL, "--help", false), 0);
+    cr_assert_eq(cli_tool_other(&TOOL, "-h", false), 0);
+    cr_assert_eq(cli_tool_other(&TOOL, "--tol", true), 2, "a missing value");
+    cr_assert_eq(cli_tool_other(&TOOL, "--nope", false), 2, "an unknown option");
+    cr_assert_eq(cli_tool_other(&TOOL, "a.png", false), -1);
+    cr_assert_eq(cli_tool_other(&TOOL, "-", false), -1, "'-' is a file name (stdin), not an option");
+    fflush(stdout);
+    fflush(stderr);
+    cr_assert_stdout_eq_str("usage: tool A\n  --help  this text\nusage: tool A\n  --help  this text\n");
+    cr_assert_stderr_eq_str("tool: missing value after --tol\nusage: tool A\ntool: unknown option --nope\nusage: tool A\n");
+}

@@ -4,6 +4,7 @@
  * name per test because Criterion runs tests in parallel processes.
  */
 #include <criterion/criterion.h>
+#include <criterion/redirect.h>
 
 #include <dirent.h>
 #include <signal.h>
@@ -391,4 +392,19 @@ Test(image, successful_write_replaces_target_with_usual_permissions, .init = mak
     cr_assert_eq(stat(TMP "/fresh.ppm", &st), 0);
     cr_assert_eq(st.st_mode & 0777, 0644, "new file has mode %o", st.st_mode & 0777);
     image_free(&a);
+}
+
+Test(image, write_free_writes_or_says_why_and_frees_either_way, .init = make_tmp)
+{
+    image a = pattern(5, 4), b;
+    char err[256];
+    cr_assert_eq(image_write_free(&a, TMP "/written.pfm"), 0);
+    cr_assert_null(a.rgb, "freed after writing");
+    cr_assert_eq(image_read(TMP "/written.pfm", &b, err, sizeof err), 0, "%s", err);
+    cr_assert_eq(b.width, 5);
+    image_free(&b);
+    cr_redirect_stderr();
+    image c = pattern(5, 4);
+    cr_assert_eq(image_write_free(&c, TMP "/no/such/folder/x.png"), 1);
+    cr_assert_null(c.rgb, "freed when the write failed too");
 }

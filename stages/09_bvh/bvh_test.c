@@ -30,7 +30,7 @@ static bvh_params params(int max_leaf, int bins, double cost_traversal, double c
 
 /* ---------------------------------------------------------------- box items */
 
-/* Items that are boxes: check_boxes_make (08_grid/accel_check.h). */
+/* Items that are boxes: check_boxes_make (tests/support/accel_check.h). */
 
 /* ---------------------------------------------------------------- the SAH */
 

@@ -52,10 +52,11 @@ check "grade: a missing lesson file is graded as the exercise's stub, and the re
 feedback_for_a_failed_scene() {
     # stage 04's acne inside the tube: the far-off rule fails it; the report names the worst pixel, both
     # colours, the files, the command, and lists the solution's shadow rays there (files under the grade's folder)
-    local dir="$out/acne" g="$out/grade/acne" before
-    solution_copy 04 "$dir" &&
-        sed 's|double visible = shadow_transmittance(s, h->p, n, s->lights\[i\].pos, o, st);|double visible = shadow_transmittance(s, h->p, h->n, s->lights[i].pos, o, st);|' \
-            stages/04_shadow_rays/shadow.c >"$dir/shadow.c" || return 1
+    # (tests/bugs.txt's planted bug, so that the substitution follows shadow.c)
+    local dir="$out/acne" g="$out/grade/acne" before expr
+    expr=$(grep '^04;shadow.c;far;the shadow ray leaves along the unflipped normal' tests/bugs.txt | cut -d';' -f5-)
+    [ -n "$expr" ] || { echo "  tests/bugs.txt has no stage-04 bug 'the shadow ray leaves along the unflipped normal'"; return 1; }
+    solution_copy 04 "$dir" && sed "$expr" stages/04_shadow_rays/shadow.c >"$dir/shadow.c" || return 1
     cmp -s "$dir/shadow.c" stages/04_shadow_rays/shadow.c && { echo "  the substitution no longer changes stages/04_shadow_rays/shadow.c"; return 1; }
     before=$(ls -A)
     GRADE_OUT="$g" tools/grade 04 "$dir" >"$out/acne.txt" 2>&1

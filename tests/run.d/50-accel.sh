@@ -45,3 +45,7 @@ havran_figures() {
     at_least "$out/kd.json" nodes 10 && at_least "$out/kd.json" refs 901
 }
 check "--stats: Havran's figures (nodes, empty leaves, refs, tests and steps per ray, build and trace time)" havran_figures
+# stage 09's two trees, the lesson's binary BVH and the 4-wide one made
+# fast, give the same images and counters (project and SPD scenes) and the
+# same rtbench hits (tests/bvh-layouts)
+sub_test "stage 09's binary and wide BVH agree" env BUILD="$build" tests/bvh-layouts

@@ -10,6 +10,7 @@
 #endif
 #include "accel.h"
 
+#include <assert.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -269,8 +270,8 @@ int accel_info_json(const accel *a, double trace_s, const stats *st, char *buf, 
 
 void accel_offer_add(accel_offer *o, const accel_method *m, const void *params)
 {
-    if (o->nmethods < ACCEL_OFFER_MAX_METHODS) {
-        o->methods[o->nmethods] = *m;
-        o->methods[o->nmethods++].params = params;
-    }
+    /* A stage offers a handful: more is a mistake in its main, not input. */
+    assert(o->nmethods < ACCEL_OFFER_MAX_METHODS && o->noptions <= ACCEL_OFFER_MAX_OPTIONS);
+    o->methods[o->nmethods] = *m;
+    o->methods[o->nmethods++].params = params;
 }

@@ -10,6 +10,7 @@
  */
 #include "accelerated.h"
 
+#include <assert.h>
 #include <stdio.h>
 
 #include "06_ray_tree/tree_main.h"
@@ -31,7 +32,8 @@ static int options(void *ctx, cli_option *table, int n)
     accelerated *ac = ctx;
     n = implicit_add_options(table, n, &ac->ic);
     n = accel_add_options(table, n, &ac->ac);
-    for (int i = 0; i < ac->offer->noptions && n < TREE_MAIN_MAX_OPTIONS; i++)
+    assert(n + ac->offer->noptions <= TREE_MAIN_MAX_OPTIONS);
+    for (int i = 0; i < ac->offer->noptions; i++)
         table[n++] = ac->offer->options[i];
     return n;
 }

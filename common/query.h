@@ -71,6 +71,9 @@ typedef struct {
     const scene *s;
     scene_query query;      /* zero: stage 02's linear search */
     ray_observer *observer; /* NULL: nobody watches */
+    double time;            /* the shutter time of the sample being traced: every
+                             * ray a lesson makes for it carries it (0 before
+                             * stage 11_distributed) */
 } trace_ctx;
 
 #endif

@@ -25,7 +25,7 @@ static int material_for(scene *s, const gltf_scene *g, int i, int fixed, int *la
     vec3 c = at3(g->base_color, i);
     if (*last >= 0 && c.x == last_color->x && c.y == last_color->y && c.z == last_color->z)
         return *last;
-    *last = scene_add_material(s, (material){c, 0.8, 0.2, 32, 0, 1});
+    *last = scene_add_material(s, (material){.color = c, .kd = 0.8, .ks = 0.2, .shine = 32, .t = 0, .ior = 1});
     *last_color = c;
     return *last;
 }

@@ -11,7 +11,8 @@
  *   v3_max_axis(v)                   index of the largest |component|
  *   v3_is_finite(v)                  false when any component is NaN or Inf
  *
- * A ray is o + t d; lessons keep d normalised unless they say otherwise.
+ * A ray is o + t d at a shutter time; lessons keep d normalised unless they
+ * say otherwise.
  */
 #ifndef RT_VEC3_H
 #define RT_VEC3_H
@@ -20,7 +21,10 @@
 #include <stdbool.h>
 
 typedef struct { double x, y, z; } vec3;
-typedef struct { vec3 o, d; } ray;
+/* A ray o + t d.  `time` is the moment in the shutter [0, 1) the ray belongs
+ * to: 0 until stage 11_distributed, whose moving primitives are where they
+ * are at that time (every ray of one sample, shadow rays too, shares it). */
+typedef struct { vec3 o, d; double time; } ray;
 
 static inline vec3 v3(double x, double y, double z) { vec3 v = {x, y, z}; return v; }
 static inline vec3 v3_add(vec3 a, vec3 b) { return v3(a.x + b.x, a.y + b.y, a.z + b.z); }

@@ -296,7 +296,7 @@ static ray to_float32(ray r)
     double c[6];
     for (int k = 0; k < 6; k++)
         c[k] = get_f32le(rec + 4 * k);
-    return (ray){v3(c[0], c[1], c[2]), v3(c[3], c[4], c[5])};
+    return (ray){v3(c[0], c[1], c[2]), v3(c[3], c[4], c[5]), 0};
 }
 
 /* Checks one record; on a fault writes the message and returns false. */
@@ -314,7 +314,7 @@ static bool decode_ray(const unsigned char *rec, ray *r, char *why, size_t n)
         snprintf(why, n, "the direction is zero");
         return false;
     }
-    *r = (ray){v3(c[0], c[1], c[2]), v3(c[3], c[4], c[5])};
+    *r = (ray){v3(c[0], c[1], c[2]), v3(c[3], c[4], c[5]), 0};
     return true;
 }
 
@@ -399,7 +399,7 @@ static int make_diffuse(const scene *s, const accel *a, uint64_t seed, bench_ray
             vec3 n = v3_dot(h.n, eye.d) > 0 ? v3_neg(h.n) : h.n; /* the side the eye ray came from */
             rng g = rng_for_sample(seed, i, j, 0);
             double u1 = rng_uniform(&g), u2 = rng_uniform(&g);
-            rays->r[rays->n++] = to_float32((ray){shadow_origin(h.p, n, bias), cosine_direction(n, u1, u2)});
+            rays->r[rays->n++] = to_float32((ray){shadow_origin(h.p, n, bias), cosine_direction(n, u1, u2), 0});
         }
     return 0;
 }
@@ -418,7 +418,7 @@ static int make_random(const scene *s, aabb box, uint64_t seed, bench_rays *rays
         rng g = rng_for_sample(seed, (int)(k % w), (int)(k / w), 1);
         vec3 o = v3_add(box.lo, v3_mul(e, v3(rng_uniform(&g), rng_uniform(&g), rng_uniform(&g))));
         double z = 1 - 2 * rng_uniform(&g), phi = 2 * PI * rng_uniform(&g), r = sqrt(1 - z * z);
-        rays->r[rays->n++] = to_float32((ray){o, v3(r * cos(phi), r * sin(phi), z)});
+        rays->r[rays->n++] = to_float32((ray){o, v3(r * cos(phi), r * sin(phi), z), 0});
     }
     return 0;
 }

@@ -148,7 +148,7 @@ static void user_intersect(const struct RTCIntersectFunctionNArguments *args)
         return;
     embree_items *e = args->geometryUserPtr;
     struct RTCRayHit *rh = (struct RTCRayHit *)args->rayhit;
-    ray r = {v3(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z), v3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z)};
+    ray r = {v3(rh->ray.org_x, rh->ray.org_y, rh->ray.org_z), v3(rh->ray.dir_x, rh->ray.dir_y, rh->ray.dir_z), 0};
     accel_hit ah;
     if (!e->items->test(e->items->ctx, e->user_item[args->primID], r, rh->ray.tnear, rh->ray.tfar, &ah, &e->st))
         return;
@@ -166,7 +166,7 @@ static void user_occluded(const struct RTCOccludedFunctionNArguments *args)
         return;
     embree_items *e = args->geometryUserPtr;
     struct RTCRay *rr = (struct RTCRay *)args->ray;
-    ray r = {v3(rr->org_x, rr->org_y, rr->org_z), v3(rr->dir_x, rr->dir_y, rr->dir_z)};
+    ray r = {v3(rr->org_x, rr->org_y, rr->org_z), v3(rr->dir_x, rr->dir_y, rr->dir_z), 0};
     accel_hit ah;
     if (e->items->test(e->items->ctx, e->user_item[args->primID], r, rr->tnear, rr->tfar, &ah, &e->st))
         rr->tfar = -INFINITY;

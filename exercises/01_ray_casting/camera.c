@@ -50,7 +50,7 @@ ray camera_ray(const camera *c, double px, double py)
     /* The slide's formula: d = f + 2(px/xres − ½) x + 2(py/yres − ½) y,
      * with px = i + ½ at the centre of pixel column i. */
     /* TODO 1.2: the ray through a point of the pixel plane */
-    return (ray){c->o, c->f};
+    return (ray){c->o, c->f, 0};
 }
 
 ray camera_eye_ray(const camera *c, double px, double py, stats *st)

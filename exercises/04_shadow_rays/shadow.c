@@ -35,7 +35,7 @@ vec3 shadow_transmittance(const trace_ctx *c, vec3 p, vec3 n, vec3 light_pos, co
     vec3 from = shadow_origin(p, n, o->bias);
     vec3 to_light = v3_sub(light_pos, from);
     double dist = v3_length(to_light);
-    ray shadow = {from, v3_scale(to_light, 1 / dist)};
+    ray shadow = {from, v3_scale(to_light, 1 / dist), c->time};
     st->c[ST_SHADOW_RAYS]++;
 
     /* TODO 4.2: the shadow ray is blocked only by a hit before the light */

@@ -58,7 +58,7 @@ static vec3 trace_ray(const tracer *tr, ray r, int depth, double weight, hit *h,
 static vec3 spawn(const tracer *tr, ray_kind kind, const hit *h, vec3 side, vec3 dir, int depth, double weight,
                   double factor, stats *st)
 {
-    ray r = {shadow_origin(h->p, side, tr->shadow.bias), dir};
+    ray r = {shadow_origin(h->p, side, tr->shadow.bias), dir, tr->ctx.time};
     st->c[kind == RAY_REFLECT ? ST_REFLECT_RAYS : ST_REFRACT_RAYS]++;
     count_ray(st, depth);
     ray_observer *o = tr->ctx.observer;

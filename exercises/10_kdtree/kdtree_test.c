@@ -505,7 +505,7 @@ Test(kdtree, rays_lying_in_a_cutting_plane_agree_with_brute_force)
         set_comp(&d, axis, 0);
         if (v3_length2(d) == 0)
             set_comp(&d, (axis + 1) % 3, 1);
-        ray r = {o, d};
+        ray r = {o, d, 0};
         hit hf, hs;
         bool f = accel_nearest(&fast, r, 1e-9, INFINITY, &hf, &st);
         bool s = accel_nearest(&slow, r, 1e-9, INFINITY, &hs, &st);

@@ -409,7 +409,7 @@ Test(octree, rays_lying_in_a_mid_plane_agree_with_brute_force)
         }
         if (v3_length2(d) == 0)
             d = k % 3 == 0 ? v3(0, 1, 0) : v3(1, 0, 0);
-        ray r = {p, d};
+        ray r = {p, d, 0};
         hit hf, hs;
         bool f = accel_nearest(&fast, r, 1e-9, INFINITY, &hf, &st);
         bool s = accel_nearest(&slow, r, 1e-9, INFINITY, &hs, &st);

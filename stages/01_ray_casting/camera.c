@@ -55,9 +55,9 @@ ray camera_ray(const camera *c, double px, double py)
     double sx = 2.0 * (px / c->xres - 0.5);
     double sy = 2.0 * (py / c->yres - 0.5);
     vec3 d = v3_add(c->f, v3_add(v3_scale(c->x, sx), v3_scale(c->y, sy)));
-    ray r = {c->o, v3_normalize(d)};
+    ray r = {c->o, v3_normalize(d), 0};
     return r;
-    /* END SOLUTION, stub: return (ray){c->o, c->f}; */
+    /* END SOLUTION, stub: return (ray){c->o, c->f, 0}; */
 }
 
 ray camera_eye_ray(const camera *c, double px, double py, stats *st)

@@ -24,7 +24,7 @@ static int add_sphere_at(double z, double r)
     return scene_add_prim(&s, p);
 }
 
-static const ray DOWN = {{0, 0, 0}, {0, 0, -1}};
+static const ray DOWN = {{0, 0, 0}, {0, 0, -1}, 0};
 
 /* What the ray from the origin down -z sees in (0, t_max): the sphere's
  * index, or -1 for a miss (then *t is left as it was). */

@@ -149,7 +149,7 @@ static uint64_t rays_total(void)
 }
 
 static const vec3 BACKDROP = {0.2, 0.4, 0.6};
-static const ray DOWN = {{0, 0, 0}, {0, 0, -1}}; /* the eye ray of most tests */
+static const ray DOWN = {{0, 0, 0}, {0, 0, -1}, 0}; /* the eye ray of most tests */
 
 TestSuite(recursive, .init = setup, .fini = teardown);
 

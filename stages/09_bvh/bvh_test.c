@@ -797,7 +797,7 @@ Test(bvh, rays_in_the_faces_of_boxes_hit_them)
             {{3, 1, 5}, {-0.0, -0.0, -0.5}, 1, 8},   /* along B's edge x = 3, y = 1 */
         };
         for (int k = 0; k < (int)(sizeof rays / sizeof rays[0]); k++) {
-            ray r = {rays[k].o, rays[k].d};
+            ray r = {rays[k].o, rays[k].d, 0};
             cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "face", k), "ray %d misses", k);
             hit h;
             stats st;
@@ -839,12 +839,12 @@ Test(bvh, zero_and_negative_zero_directions_agree_with_brute_force)
                 case 2: e.x = zero; e.y = zero; break;
                 default: break; /* z = 6: the ray as drawn */
                 }
-                hits += agree_ray(&fast, &slow, (ray){o, e}, 1e-9, INFINITY, "zero", k * 7 + z);
+                hits += agree_ray(&fast, &slow, (ray){o, e, 0}, 1e-9, INFINITY, "zero", k * 7 + z);
             }
             /* Along the axes, both signs of zero in the other components. */
             vec3 axis[] = {{d.x, -0.0, 0.0}, {-0.0, d.y, -0.0}, {0.0, -0.0, d.z}};
             for (int a = 0; a < 3; a++)
-                hits += agree_ray(&fast, &slow, (ray){o, axis[a]}, 1e-9, INFINITY, "axis", k * 3 + a);
+                hits += agree_ray(&fast, &slow, (ray){o, axis[a], 0}, 1e-9, INFINITY, "axis", k * 3 + a);
         }
         cr_assert_gt(hits, 100);
         accel_free(&fast);
@@ -920,18 +920,18 @@ Test(bvh, rays_beyond_the_float_test_agree_with_brute_force)
         for (int k = 0; k < 600; k++) {
             vec3 p = check_point(&g, 2), d = check_point(&g, 1);
             /* Directions scaled below 2^-60 and above 2^60 (t scales inversely). */
-            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-70)}, 0, INFINITY, "tiny d", k);
-            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p70)}, 0, INFINITY, "huge d", k);
+            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-70), 0}, 0, INFINITY, "tiny d", k);
+            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p70), 0}, 0, INFINITY, "huge d", k);
             /* Scaled beyond float altogether: 1/d overflows float (2^140), or is
              * below its normal numbers (2^-140). */
-            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-140)}, 0, INFINITY, "d 2^-140", k);
-            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p140)}, 0, INFINITY, "d 2^140", k);
+            hits[0] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p-140), 0}, 0, INFINITY, "d 2^-140", k);
+            hits[1] += agree_ray(&fast, &slow, (ray){v3_sub(p, d), v3_scale(d, 0x1p140), 0}, 0, INFINITY, "d 2^140", k);
             /* One component tiny, the others ordinary. */
             vec3 e = d;
             e.y = 1e-30 * (k % 2 ? 1 : -1);
-            hits[2] += agree_ray(&fast, &slow, (ray){v3_sub(p, e), e}, 1e-9, INFINITY, "tiny d.y", k);
+            hits[2] += agree_ray(&fast, &slow, (ray){v3_sub(p, e), e, 0}, 1e-9, INFINITY, "tiny d.y", k);
             /* t_min < 0: hits behind the origin count too. */
-            hits[3] += agree_ray(&fast, &slow, (ray){p, d}, -3, 0.5, "t_min < 0", k);
+            hits[3] += agree_ray(&fast, &slow, (ray){p, d, 0}, -3, 0.5, "t_min < 0", k);
         }
         for (int i = 0; i < 4; i++)
             cr_assert_gt(hits[i], 10, "kind %d: %d hits", i, hits[i]);
@@ -960,7 +960,7 @@ Test(bvh, origins_beyond_the_float_test_agree_with_brute_force)
         for (int k = 0; k < 1000; k++) {
             vec3 p = v3_scale(check_point(&g, 2), 0x1p58), d = check_point(&g, 1);
             vec3 far = v3_sub(p, v3_scale(d, 0x1p62 / sqrt(v3_length2(d))));
-            hits += agree_ray(&fast, &slow, (ray){far, d}, 1e-9, INFINITY, "far origin", k);
+            hits += agree_ray(&fast, &slow, (ray){far, d, 0}, 1e-9, INFINITY, "far origin", k);
         }
         cr_assert_gt(hits, 100);
         cr_assert_gt(check_against_brute(TREES[tree], items, 29, 1000), 100);
@@ -992,7 +992,7 @@ Test(bvh, tiny_scenes_agree_with_brute_force)
                 vec3 o = v3_scale(check_point(&g, 3), scales[s]), p = v3_scale(check_point(&g, 2), scales[s]);
                 vec3 d = v3_sub(p, o);
                 double len = lengths[k % 3] / sqrt(v3_length2(d));
-                hits += agree_ray(&fast, &slow, (ray){o, v3_scale(d, len)}, 0, INFINITY, "tiny", k);
+                hits += agree_ray(&fast, &slow, (ray){o, v3_scale(d, len), 0}, 0, INFINITY, "tiny", k);
             }
             cr_assert_gt(hits, 100, "scale %a: %d hits", scales[s], hits);
             accel_free(&fast);
@@ -1028,7 +1028,7 @@ static ray grazing_ray(rng *g, aabb b, double t0)
     double th = check_uniform(g, 0.05, 1.5), len = ldexp(1, (int)(rng_u32(g) % 21) - 10);
     set_comp(&d, a1, (s1 ? -1 : 1) * cos(th) * len);
     set_comp(&d, a2, (s2 ? 1 : -1) * sin(th) * len);
-    return (ray){v3_sub(p, v3_scale(d, t0)), d};
+    return (ray){v3_sub(p, v3_scale(d, t0)), d, 0};
 }
 
 Test(bvh, grazing_rays_keep_their_hits)
@@ -1063,7 +1063,7 @@ Test(bvh, grazing_rays_keep_their_hits)
                 ray r = grazing_ray(&g, solids[rng_u32(&g) % 8], t0 / sqrt(1 + k % 5));
                 hits += agree_ray(&fast, &slow, r, 1e-9, INFINITY, "grazing", scene * 1000 + k);
                 /* The same line, the box now behind the origin. */
-                ray back = {v3_add(r.o, v3_scale(r.d, 3 * t0)), r.d};
+                ray back = {v3_add(r.o, v3_scale(r.d, 3 * t0)), r.d, 0};
                 hits += agree_ray(&fast, &slow, back, -4 * t0, INFINITY, "grazing behind", scene * 1000 + k);
             }
             accel_free(&fast);
@@ -1113,7 +1113,7 @@ Test(bvh, ties_on_shared_faces_go_to_the_lower_item)
         int ties = 0;
         for (int k = 0; k < 3000; k++) {
             vec3 o = v3(check_uniform(&g, 0, 4.4), check_uniform(&g, 0, 4.4), check_uniform(&g, 0, 4.4));
-            ray r = {o, check_direction(&g)};
+            ray r = {o, check_direction(&g), 0};
             cr_assert(agree_ray(&fast, &slow, r, 1e-9, INFINITY, "tie", k));
             /* Count the ties the answer was decided by. */
             hit h;
@@ -1159,7 +1159,7 @@ Test(bvh, distances_below_float_normal_range_keep_their_hits)
         cr_assert_eq(accel_build(TREES[tree], items, &fast), 0);
         cr_assert_eq(accel_build(&accel_none, items, &slow), 0);
         ray r = {v3(-0x1.ae6bb10ab3c66p-89, -0x1.8ce0e72d0c807p-91, 0x1.02bae67c8p-107),
-                 v3(0x1.f2ea5ecd78bd9p+41, 0x1.cc0a4e333461ap+39, 0)};
+                 v3(0x1.f2ea5ecd78bd9p+41, 0x1.cc0a4e333461ap+39, 0), 0};
         cr_assert(agree_ray(&fast, &slow, r, 0, INFINITY, "subnormal t", 0));
         accel_free(&fast);
         accel_free(&slow);
@@ -1200,7 +1200,7 @@ Test(bvh, tiny_scenes_seen_by_long_rays_keep_their_hits)
             vec3 dir = v3_normalize(v3(rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5, rng_uniform(&g) - 0.5));
             if (k % 3 == 0)
                 dir.z = 0; /* a zero component, as in the case above */
-            ray r = {v3_sub(p, v3_scale(dir, 0x1p-90)), v3_scale(dir, 0x1p41)};
+            ray r = {v3_sub(p, v3_scale(dir, 0x1p-90)), v3_scale(dir, 0x1p41), 0};
             hits += agree_ray(&fast, &slow, r, 0, INFINITY, "tiny scene", k);
         }
         cr_assert_gt(hits, 10000, "the rays were aimed at the boxes: %d hits", hits);

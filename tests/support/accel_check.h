@@ -154,7 +154,7 @@ static inline int check_against_brute(const accel_method *m, const accel_items *
     memset(&st, 0, sizeof st);
     for (int k = 0; k < nrays; k++) {
         /* Origins from well inside the box to a box's size outside it. */
-        ray r = {v3_add(c, v3_scale(check_point(&g, 1), size * (k % 3 == 0 ? 0.4 : 1.2))), check_direction(&g)};
+        ray r = {v3_add(c, v3_scale(check_point(&g, 1), size * (k % 3 == 0 ? 0.4 : 1.2))), check_direction(&g), 0};
         double t_min = k % 5 == 0 ? 0.1 * size : 1e-9;
         double t_max = k % 7 == 0 ? 0.5 * size : INFINITY;
         hit hf, hs;
@@ -200,7 +200,7 @@ static inline int check_toward_brute(const accel_method *m, const accel_items *i
                     check_uniform(&g, b.lo.z, b.hi.z));
         vec3 p = v3(check_uniform(&g, target.lo.x, target.hi.x), check_uniform(&g, target.lo.y, target.hi.y),
                     check_uniform(&g, target.lo.z, target.hi.z));
-        ray r = {o, v3_sub(p, o)};
+        ray r = {o, v3_sub(p, o), 0};
         hit hf, hs;
         bool f = accel_nearest(&fast, r, 1e-9, INFINITY, &hf, &st);
         bool s = accel_nearest(&slow, r, 1e-9, INFINITY, &hs, &st);

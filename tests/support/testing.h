@@ -28,7 +28,7 @@
 
 static inline ray make_ray(vec3 o, vec3 d)
 {
-    ray r = {o, d};
+    ray r = {o, d, 0};
     return r;
 }
 

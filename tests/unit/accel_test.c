@@ -87,7 +87,7 @@ Test(accel, try_keeps_the_nearest_and_at_equal_t_the_lowest_item)
     /* items 0 and 2 are the same sphere (equal t), item 1 is farther */
     balls b = {.c = {v3(5, 0, 0), v3(9, 0, 0), v3(5, 0, 0)}, .r = {1, 1, 1}, .n = 3};
     accel_items it = balls_items(&b);
-    ray r = {v3(0, 0, 0), v3(1, 0, 0)};
+    ray r = {v3(0, 0, 0), v3(1, 0, 0), 0};
     stats st;
     memset(&st, 0, sizeof st);
     accel_hit ah;
@@ -117,13 +117,13 @@ Test(accel, the_linear_search_through_the_interface)
     stats st;
     memset(&st, 0, sizeof st);
     hit h;
-    ray r = {v3(0, 0, 0), v3(1, 0, 0)};
+    ray r = {v3(0, 0, 0), v3(1, 0, 0), 0};
     cr_assert(accel_nearest(&a, r, 0, INFINITY, &h, &st));
     cr_assert(h.t == 4 && h.prim == 101, "t %g prim %d", h.t, h.prim);
     cr_assert_not(accel_nearest(&a, r, 0, 3.5, &h, &st), "nothing before t = 3.5");
     cr_assert(accel_any(&a, r, 0, INFINITY, &st));
     cr_assert_not(accel_any(&a, r, 0, 3.9, &st), "the shadow ray ends before the first ball");
-    cr_assert(accel_any(&a, (ray){v3(0, 0, 0), v3(-1, 0, 0)}, 0, INFINITY, &st), "the ball behind");
+    cr_assert(accel_any(&a, (ray){v3(0, 0, 0), v3(-1, 0, 0), 0}, 0, INFINITY, &st), "the ball behind");
     cr_assert_eq(st.c[ST_QUERIES], 5, "every query counted");
     accel_free(&a);
 }

@@ -57,6 +57,6 @@ Test(vec3, finite_and_ray_at)
     cr_assert(v3_is_finite(v3(1, 2, 3)));
     cr_assert(!v3_is_finite(v3(1, NAN, 3)));
     cr_assert(!v3_is_finite(v3(INFINITY, 2, 3)));
-    ray r = {v3(1, 1, 1), v3(0, 0, -1)};
+    ray r = {v3(1, 1, 1), v3(0, 0, -1), 0};
     assert_vec(ray_at(r, 2.5), 1, 1, -1.5, 0);
 }

@@ -20,6 +20,9 @@
 #include <math.h>
 #include <stdbool.h>
 
+/* π (strict C11 has no M_PI). */
+#define RT_PI 3.14159265358979323846
+
 typedef struct { double x, y, z; } vec3;
 /* A ray o + t d.  `time` is the moment in the shutter [0, 1) the ray belongs
  * to: 0 until stage 11_distributed, whose moving primitives are where they

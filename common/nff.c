@@ -55,16 +55,22 @@ typedef struct {
     int line;
 } token;
 
+/* The view items are KW_FROM .. KW_FOCUS (is_view_item), the primitives
+ * KW_C .. KW_GLTF (is_primitive). */
 typedef enum {
-    KW_NONE, KW_V, KW_FROM, KW_AT, KW_UP, KW_ANGLE, KW_HITHER, KW_RESOLUTION,
+    KW_NONE, KW_V, KW_FROM, KW_AT, KW_UP, KW_ANGLE, KW_HITHER, KW_RESOLUTION, KW_APERTURE, KW_FOCUS,
     KW_B, KW_L, KW_F, KW_C, KW_S, KW_P, KW_PP,
-    KW_QUADRIC, KW_BOX, KW_POLYHEDRON, KW_TORUS, KW_BLOB, KW_BEZIER, KW_CSG, KW_GLTF, KW_COUNT
+    KW_QUADRIC, KW_BOX, KW_POLYHEDRON, KW_TORUS, KW_BLOB, KW_BEZIER, KW_CSG, KW_GLTF,
+    KW_EMIT, KW_GLOSS, KW_TRANSLUCENCY, KW_MOVE, KW_COUNT
 } keyword;
 
 static const char *const kw_names[KW_COUNT] = {
-    "", "v", "from", "at", "up", "angle", "hither", "resolution", "b", "l", "f", "c", "s", "p", "pp",
-    "quadric", "box", "polyhedron", "torus", "blob", "bezier", "csg", "gltf",
+    "", "v", "from", "at", "up", "angle", "hither", "resolution", "aperture", "focus", "b", "l", "f", "c", "s",
+    "p", "pp", "quadric", "box", "polyhedron", "torus", "blob", "bezier", "csg", "gltf",
+    "emit", "gloss", "translucency", "move",
 };
+/* The longest keyword ("translucency"). */
+#define KW_MAX_LEN 12
 
 /* What a keyword that takes a count and a list says in "too few numbers"
  * messages, and the limits of its count. */
@@ -103,7 +109,11 @@ typedef struct {
     int num_line;        /* line of the last number read */
     int view_line;       /* line of the `v` keyword, 0 before it */
     int material;        /* index of the current `f`, -1 before the first */
+    bool material_used;  /* a primitive has it: emit, gloss, translucency change a copy */
+    int emit_line;       /* line of the `emit` that makes the current material emit; 0: it does not */
     int csg_depth;       /* how many `csg` nodes enclose what is being read */
+    vec3 move;           /* the motion of a `move` waiting for its primitive ... */
+    int move_line;       /* ... and the line of that `move`; 0: none waits */
 } parser;
 
 /* ------------------------------------------------------------ messages */
@@ -196,7 +206,7 @@ static keyword keyword_of(token t)
 {
     /* Every keyword starts with a lower-case letter; numbers never do
      * (except "nan" and "inf", which are no keyword either). */
-    if (t.n == 0 || t.n > 10 || t.s[0] < 'a' || t.s[0] > 'z')
+    if (t.n == 0 || t.n > KW_MAX_LEN || t.s[0] < 'a' || t.s[0] > 'z')
         return KW_NONE;
     for (int k = 1; k < KW_COUNT; k++)
         if (strlen(kw_names[k]) == t.n && memcmp(kw_names[k], t.s, t.n) == 0)
@@ -386,11 +396,19 @@ static bool out_of_memory(parser *P, int line)
     return fail(P, line, "out of memory");
 }
 
+/* Notes the first line that uses a later stage's feature (scene.h), so that
+ * an earlier stage can refuse it by name. */
+static void use_feature(parser *P, scene_feature f, int line)
+{
+    if (!P->s->feature_line[f])
+        P->s->feature_line[f] = line;
+}
+
 /* ------------------------------------------------------------ v: the view */
 
 static bool is_view_item(keyword k)
 {
-    return k >= KW_FROM && k <= KW_RESOLUTION;
+    return k >= KW_FROM && k <= KW_FOCUS;
 }
 
 /* One resolution number: a whole number of pixels in 1 .. SCENE_MAX_RES. */
@@ -436,6 +454,21 @@ static bool read_view_item(parser *P, keyword k, view *w)
     case KW_RESOLUTION:
         begin(P, "resolution", "2");
         return read_res(P, &w->xres) && read_res(P, &w->yres);
+    /* Stage 11's thin lens (Cook, Porter and Carpenter 1984). */
+    case KW_APERTURE:
+        begin(P, "aperture", "1");
+        if (!read_num(P, &w->aperture))
+            return false;
+        if (w->aperture < 0)
+            return fail(P, P->num_line, "aperture %g is negative (the lens radius; 0: a pinhole)", w->aperture);
+        return true;
+    case KW_FOCUS:
+        begin(P, "focus", "1");
+        if (!read_num(P, &w->focus))
+            return false;
+        if (!(w->focus > 0))
+            return fail(P, P->num_line, "focus distance must be > 0 (got %g)", w->focus);
+        return true;
     default:
         assert(!"read_view_item takes view items only");
         return false;
@@ -481,6 +514,8 @@ static bool parse_view(parser *P, token v)
             return fail(P, t.line, "'%s' given twice in the 'v' block (first on line %d)", kw_names[k],
                         lines[k]);
         lines[k] = t.line;
+        if (k == KW_APERTURE || k == KW_FOCUS)
+            use_feature(P, k == KW_APERTURE ? FEATURE_APERTURE : FEATURE_FOCUS, t.line);
         if (!read_view_item(P, k, w))
             return false;
     }
@@ -525,7 +560,9 @@ static bool parse_light(parser *P, token kw)
     return true;
 }
 
-/* `f r g b Kd Ks Shine T ior`: the material of every primitive after it. */
+/* `f r g b Kd Ks Shine T ior`: the material of every primitive after it,
+ * emitting nothing, with a perfect mirror and refraction (stage 11's emit,
+ * gloss and translucency all zero). */
 static bool parse_material(parser *P, token kw)
 {
     static const char *const names[8] = {"r", "g", "b", "Kd", "Ks", "Shine", "T", "index of refraction"};
@@ -550,6 +587,8 @@ static bool parse_material(parser *P, token kw)
     material m = {.color = v3(x[0], x[1], x[2]), .kd = x[3], .ks = x[4], .shine = x[5], .t = x[6],
                   .ior = ior};
     P->material = scene_add_material(P->s, m);
+    P->material_used = false;
+    P->emit_line = 0;
     if (P->material < 0)
         return out_of_memory(P, kw.line);
     return true;
@@ -563,15 +602,45 @@ static bool add_default_material(parser *P)
 {
     material white = {.color = v3(1, 1, 1), .kd = 1, .ks = 0, .shine = 0, .t = 0, .ior = 1};
     P->material = scene_add_material(P->s, white);
+    P->material_used = false;
     return P->material >= 0 || out_of_memory(P, P->line);
+}
+
+/* The kinds that may emit (stage 11's area lights): those a light sample
+ * can pick a point on by area. */
+#define EMITTING_KINDS (PRIM_BIT(PRIM_SPHERE) | PRIM_BIT(PRIM_POLYGON) | PRIM_BIT(PRIM_PATCH) | PRIM_BIT(PRIM_MESH))
+
+/* A primitive of kind k on `line` takes the current material: refused when
+ * that emits and k cannot. */
+static bool check_emitter(parser *P, prim_kind k, int line)
+{
+    if (P->emit_line && !(EMITTING_KINDS & PRIM_BIT(k)))
+        return fail(P, line,
+                    "a %s cannot emit light, but the 'emit' on line %d applies to it (area lights are "
+                    "spheres, polygons, patches and glTF triangles; 'emit 0 0 0' ends it)",
+                    prim_kind_name(k), P->emit_line);
+    return true;
+}
+
+/* The motion of the `move` waiting for the primitive being added, if one
+ * does (a csg node has taken it before its operands were read). */
+static void take_move(parser *P, vec3 *motion)
+{
+    if (P->move_line)
+        *motion = P->move;
+    P->move_line = 0;
 }
 
 static bool add_prim(parser *P, primitive p)
 {
     if (P->material < 0 && !add_default_material(P))
         return false;
+    if (!check_emitter(P, p.kind, p.line))
+        return false;
     p.material = P->material;
+    P->material_used = true;
     p.in_csg = P->csg_depth > 0;
+    take_move(P, &p.motion);
     if (scene_add_prim(P->s, p) < 0)
         return out_of_memory(P, p.line);
     return true;
@@ -927,7 +996,15 @@ static bool parse_operand(parser *P, token kw, bool second, int *index)
     case KW_TORUS: ok = parse_torus(P, t); break;
     case KW_CSG: ok = parse_csg(P, t); break;
     case KW_F:
-        return fail(P, t.line, "'f' inside a csg: its solids take the material current at 'csg' (give 'f' before it)");
+    case KW_GLOSS:
+    case KW_TRANSLUCENCY:
+        return fail(P, t.line,
+                    "'%s' inside a csg: its solids take the material current at 'csg' (give '%s' before it)",
+                    kw_names[keyword_of(t)], kw_names[keyword_of(t)]);
+    case KW_EMIT:
+        return fail(P, t.line, "'emit' inside a csg: a csg cannot emit light");
+    case KW_MOVE:
+        return fail(P, t.line, "'move' inside a csg: a csg moves as a whole (give 'move' before 'csg')");
     default:
         if (second && looks_numeric(t))
             return not_keyword(P, t);
@@ -939,12 +1016,16 @@ static bool parse_operand(parser *P, token kw, bool second, int *index)
 
 /* `csg union|intersection|difference A B` in prefix notation, A and B
  * solids or csg nodes themselves: the operands first, then the node that
- * refers to them (difference: A minus B). */
+ * refers to them (difference: A minus B).  A `move` before `csg` moves the
+ * node, which is all a ray meets: its operands stand still in its frame. */
 static bool parse_csg(parser *P, token kw)
 {
     if (P->csg_depth == NFF_MAX_CSG_DEPTH)
         return fail(P, kw.line, "csg nested more than %d deep", NFF_MAX_CSG_DEPTH);
     primitive p = {.kind = PRIM_CSG, .line = kw.line};
+    if (!check_emitter(P, PRIM_CSG, kw.line))
+        return false;
+    take_move(P, &p.motion);
     if (!read_csg_op(P, &p.u.csg.op))
         return false;
     P->csg_depth++;
@@ -953,12 +1034,87 @@ static bool parse_csg(parser *P, token kw)
     return ok && add_prim(P, p);
 }
 
+/* ------------------------------------------------------------ stage 11's keywords */
+
+/* The current material, for emit, gloss or translucency to change: NFF's
+ * default white before any `f` (as a primitive there would take), and a
+ * copy once a primitive has it, so that a material never changes under a
+ * primitive read before; NULL when out of memory. */
+static material *material_to_change(parser *P, int line)
+{
+    if (P->material < 0 && !add_default_material(P))
+        return NULL;
+    if (P->material_used) {
+        int copy = scene_add_material(P->s, P->s->materials[P->material]);
+        if (copy < 0) {
+            out_of_memory(P, line);
+            return NULL;
+        }
+        P->material = copy;
+        P->material_used = false;
+    }
+    return &P->s->materials[P->material];
+}
+
+/* `emit r g b`: the surfaces after it (until `f` or `emit 0 0 0`) emit
+ * radiance (r, g, b), each an area light (Cook et al. 1984, "Distributed
+ * Ray Tracing": soft shadows from lights of some size). */
+static bool parse_emit(parser *P, token kw)
+{
+    begin(P, "emit", "3");
+    use_feature(P, FEATURE_EMIT, kw.line);
+    vec3 e;
+    if (!read_vec(P, &e) || !check_color(P, e, "emitted radiance"))
+        return false;
+    material *m = material_to_change(P, kw.line);
+    if (!m)
+        return false;
+    m->emit = e;
+    P->emit_line = e.x > 0 || e.y > 0 || e.z > 0 ? kw.line : 0;
+    return true;
+}
+
+/* `gloss g`, `translucency g`: the reflected (transmitted) rays of the
+ * current material spread about the mirror (refracted) direction in a
+ * Phong lobe cos^g; 0 keeps them perfect. */
+static bool parse_lobe(parser *P, token kw, bool transmitted)
+{
+    const char *name = transmitted ? "translucency" : "gloss";
+    begin(P, name, "1");
+    use_feature(P, transmitted ? FEATURE_TRANSLUCENCY : FEATURE_GLOSS, kw.line);
+    double g;
+    if (!read_num(P, &g))
+        return false;
+    if (g < 0)
+        return fail(P, P->num_line, "%s exponent %g is negative (0: perfect, larger: sharper)", name, g);
+    material *m = material_to_change(P, kw.line);
+    if (!m)
+        return false;
+    *(transmitted ? &m->translucency : &m->gloss) = g;
+    return true;
+}
+
+/* `move dx dy dz`: the primitive right after it moves by (dx, dy, dz) over
+ * the shutter [0, 1) (motion blur). */
+static bool parse_move(parser *P, token kw)
+{
+    if (P->move_line)
+        return fail(P, kw.line, "a second 'move' before one primitive (the first is on line %d)", P->move_line);
+    begin(P, "move", "3");
+    use_feature(P, FEATURE_MOVE, kw.line);
+    if (!read_vec(P, &P->move))
+        return false;
+    P->move_line = kw.line;
+    return true;
+}
+
 /* ------------------------------------------------------------ the file */
 
 /* `gltf FILE`: the triangles of a glTF file (common/scene_gltf.h) with the
- * current material.  FILE is relative to the scene file's folder and may not
- * leave it (no absolute path, no `..`), so a scene handed to a grader cannot
- * read what lies elsewhere. */
+ * current material, each moving by the `move` before the line, if any.
+ * FILE is relative to the scene file's folder and may not leave it (no
+ * absolute path, no `..`), so a scene handed to a grader cannot read what
+ * lies elsewhere. */
 static bool parse_gltf(parser *P, token kw)
 {
     token t;
@@ -978,8 +1134,14 @@ static bool parse_gltf(parser *P, token kw)
     snprintf(path, sizeof path, "%.*s%s", dir, P->name, file);
     if (P->material < 0 && !add_default_material(P))
         return false;
+    int first = P->s->nprims;
     if (scene_add_gltf(P->s, path, P->material, kw.line, msg, sizeof msg) != 0)
         return fail(P, kw.line, "%s", msg);
+    P->material_used = true;
+    vec3 motion = v3(0, 0, 0);
+    take_move(P, &motion);
+    for (int i = first; i < P->s->nprims; i++)
+        P->s->prims[i].motion = motion;
     return true;
 }
 
@@ -994,9 +1156,26 @@ static bool not_keyword(parser *P, token t)
     return fail(P, t.line, "too many numbers for '%s' (expects %s)", P->kw, expects(P, buf));
 }
 
+static bool is_primitive(keyword k)
+{
+    return k >= KW_C && k <= KW_GLTF;
+}
+
+/* A `move` stands right before the primitive it moves: anything else in
+ * between (`f`, `l`, `emit` ...) would leave unclear what moves. */
+static bool move_before_nothing(parser *P, token t)
+{
+    return fail(P, P->move_line,
+                "'move' before nothing: '%s' on line %d is not a primitive (a 'move' stands right before the "
+                "primitive it moves)",
+                kw_names[keyword_of(t)], t.line);
+}
+
 static bool parse_entity(parser *P, token t)
 {
     keyword k = keyword_of(t);
+    if (k != KW_NONE && k != KW_MOVE && P->move_line && !is_primitive(k))
+        return move_before_nothing(P, t);
     switch (k) {
     case KW_NONE: return not_keyword(P, t);
     case KW_V: return parse_view(P, t);
@@ -1015,6 +1194,10 @@ static bool parse_entity(parser *P, token t)
     case KW_BEZIER: return parse_bezier(P, t);
     case KW_CSG: return parse_csg(P, t);
     case KW_GLTF: return parse_gltf(P, t);
+    case KW_EMIT: return parse_emit(P, t);
+    case KW_GLOSS: return parse_lobe(P, t, false);
+    case KW_TRANSLUCENCY: return parse_lobe(P, t, true);
+    case KW_MOVE: return parse_move(P, t);
     default:
         return fail(P, t.line, "'%s' outside a 'v' block", kw_names[k]);
     }
@@ -1033,6 +1216,8 @@ static bool parse_all(parser *P)
     }
     if (!any)
         return fail(P, last_line(P), "empty scene (nothing but white space and comments)");
+    if (P->move_line)
+        return fail(P, P->move_line, "'move' before nothing: the file ends without a primitive after it");
     if (!P->s->has_view)
         return fail(P, last_line(P), "no 'v' block: the scene has no view");
     return true;

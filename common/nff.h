@@ -14,6 +14,15 @@
  * in prefix notation: the operands are added first, marked in_csg, then the
  * node that refers to them by index.  Every primitive takes the current `f`.
  *
+ * Extension keywords of stage 11_distributed: `emit r g b`, `gloss g` and
+ * `translucency g` change the current material (material.emit, .gloss,
+ * .translucency; a copy of it once a primitive has it, NFF's default white
+ * before any `f`); `aperture a` and `focus d` are items of the `v` block
+ * (view.aperture, view.focus); `move dx dy dz` gives the primitive right
+ * after it a motion (primitive.motion: every triangle of a `gltf` line, the
+ * node of a `csg`).  The first line that uses each is in scene.feature_line,
+ * so that earlier stages can refuse them (scene_check_features).
+ *
  * Every malformed input is refused with one message "path:line: what is
  * wrong" written into `err`; nothing is printed, nothing is left allocated
  * in `out` (it is freed), and the function returns non-zero.  Checked:
@@ -31,7 +40,13 @@
  * balls, a radius <= 0 or a strength of 0; a Bézier patch whose 16 points
  * are one; a csg whose operation is not union, intersection or difference,
  * whose operands are not two solids (s, quadric, box, polyhedron, torus,
- * csg), that holds an `f`, or that nests deeper than 64.
+ * csg), that holds an `f`, or that nests deeper than 64.  For stage 11's:
+ * a negative emitted radiance, gloss, translucency or aperture, a focus <= 0,
+ * an emitting material on a kind other than a sphere, polygon, patch or glTF
+ * triangle (named with the line of its `emit`), `emit`, `gloss`,
+ * `translucency` or `move` inside a csg, `aperture` or `focus` twice, a
+ * `move` before nothing (the end of the file, or a keyword that is not a
+ * primitive), two `move`s before one primitive.
  *
  *   nff_parse(text, len, name, out, err, errlen)
  *        parse NFF held in memory; `name` is used in messages (and stored in

@@ -148,18 +148,58 @@ const char *prim_kind_stage(prim_kind k)
     return kind_stages[k];
 }
 
+/* The earliest line wins, not the first primitive: a csg node comes after
+ * its operands but stands before them in the file. */
 int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen)
 {
+    const primitive *first = NULL;
     for (int i = 0; i < s->nprims; i++) {
         const primitive *p = &s->prims[i];
-        if (allowed & PRIM_BIT(p->kind))
-            continue;
-        if (err && errlen)
-            snprintf(err, errlen, "%s:%d: %s is introduced in stage %s", s->path, p->line,
-                     prim_kind_name(p->kind), prim_kind_stage(p->kind));
-        return 1;
+        if (!(allowed & PRIM_BIT(p->kind)) && (!first || p->line < first->line))
+            first = p;
     }
-    return 0;
+    if (!first)
+        return 0;
+    if (err && errlen)
+        snprintf(err, errlen, "%s:%d: %s is introduced in stage %s", s->path, first->line,
+                 prim_kind_name(first->kind), prim_kind_stage(first->kind));
+    return first->line > 0 ? first->line : 1;
+}
+
+static const char *const feature_names[FEATURE_COUNT] = {
+    [FEATURE_EMIT] = "emit",         [FEATURE_GLOSS] = "gloss", [FEATURE_TRANSLUCENCY] = "translucency",
+    [FEATURE_APERTURE] = "aperture", [FEATURE_FOCUS] = "focus", [FEATURE_MOVE] = "move"};
+static const char *const feature_stages[FEATURE_COUNT] = {
+    [FEATURE_EMIT] = "11_distributed",     [FEATURE_GLOSS] = "11_distributed",
+    [FEATURE_TRANSLUCENCY] = "11_distributed", [FEATURE_APERTURE] = "11_distributed",
+    [FEATURE_FOCUS] = "11_distributed",    [FEATURE_MOVE] = "11_distributed"};
+
+const char *scene_feature_name(scene_feature f)
+{
+    assert(f >= 0 && f < FEATURE_COUNT);
+    return feature_names[f];
+}
+
+const char *scene_feature_stage(scene_feature f)
+{
+    assert(f >= 0 && f < FEATURE_COUNT);
+    return feature_stages[f];
+}
+
+int scene_check_features(const scene *s, unsigned allowed, char *err, size_t errlen)
+{
+    int first = -1;
+    for (int f = 0; f < FEATURE_COUNT; f++) {
+        int line = s->feature_line[f];
+        if (line && !(allowed & FEATURE_BIT(f)) && (first < 0 || line < s->feature_line[first]))
+            first = f;
+    }
+    if (first < 0)
+        return 0;
+    if (err && errlen)
+        snprintf(err, errlen, "%s:%d: %s is introduced in stage %s", s->path, s->feature_line[first],
+                 scene_feature_name((scene_feature)first), scene_feature_stage((scene_feature)first));
+    return s->feature_line[first];
 }
 
 /* ---------------------------------------------------------------- the vertices of a polyhedron */

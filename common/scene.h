@@ -19,7 +19,20 @@
  *                                  0 when every primitive's kind is in the
  *                                  bit mask `allowed`; otherwise writes
  *                                  "path:line: <kind> is introduced in stage NN_topic"
+ *                                  for the refused primitive of the earliest
+ *                                  line and returns that line (>= 1)
+ *   scene_check_features(s, allowed, err, n)
+ *                                  the same for the features the scene uses
+ *                                  (feature_line) and the bit mask `allowed`
+ *                                  of FEATURE_BIT()s: "path:line: gloss is
+ *                                  introduced in stage 11_distributed"; of
+ *                                  two on one line, the first in scene_feature
  *   prim_kind_name(k), prim_kind_stage(k)   "cone", "02_intersections"
+ *   scene_feature_name(f), scene_feature_stage(f)   "gloss", "11_distributed"
+ *
+ * A stage that refuses both kinds and features reports whichever of the two
+ * lines is earlier (stage_load_with); on one line, the feature, which in a
+ * file stands before the primitive it applies to.
  */
 #ifndef RT_SCENE_H
 #define RT_SCENE_H
@@ -68,10 +81,20 @@ typedef struct { vec3 n; double d; } halfspace;
 typedef struct { vec3 center; double radius, strength; } blob_ball;
 
 /* NFF `f`: colour r g b, diffuse Kd, specular Ks, Phong exponent Shine,
- * transmittance T, index of refraction ior. */
+ * transmittance T, index of refraction ior.  Stage 11_distributed's
+ * extension keywords change the current material (an `f` line starts a new
+ * one with all three zero; before any `f`, NFF's default white): `emit r g
+ * b`, the radiance its surfaces emit, in the units of a light's colour
+ * (each such surface is an area light; only spheres, polygons, patches and
+ * glTF triangles may emit); `gloss g` and `translucency g`, the exponent of
+ * the Phong lobe cos^g its reflected and transmitted rays are spread over
+ * (0: a perfect mirror, a perfect refraction).  A material never changes
+ * once a primitive has it: the reader changes a copy. */
 typedef struct {
     vec3 color;
     double kd, ks, shine, t, ior;
+    vec3 emit;                  /* >= 0; zero: emits nothing */
+    double gloss, translucency; /* >= 0; 0: perfect */
 } material;
 
 /* NFF `l`: a positional light, optionally coloured. */
@@ -89,6 +112,11 @@ typedef struct {
     double angle_deg; /* in (0, 180) */
     double hither;    /* near distance along a unit eye ray; >= 0 */
     int xres, yres;   /* 1 .. SCENE_MAX_RES */
+    /* Stage 11's thin lens (`aperture a`, `focus d` in the v block):
+     * aperture is the lens radius in scene units (>= 0; 0, or absent: a
+     * pinhole), focus the distance along the view direction that is in
+     * focus (> 0 when given; 0 when absent, meaning |at - from|). */
+    double aperture, focus;
 } view;
 
 #define SCENE_MAX_RES 16384
@@ -128,14 +156,43 @@ typedef struct {
     } u;
     /* An operand of a CSG node: it is intersected only through its node. */
     bool in_csg;
+    /* Stage 11's `move dx dy dz` right before the primitive: it moves by
+     * `motion` over the shutter, being at its file position + time x motion
+     * at time time in [0, 1).  Zero: it stands still.  Every triangle of a
+     * `gltf` line gets the line's motion; a csg node gets it, its operands
+     * none (a ray meets them only through the node, in the node's frame). */
+    vec3 motion;
     /* Filled by a lesson's prepare step (not by the reader): the plane
      * n.p + c = 0 through a polygon, with unit n, and the axis dropped for
      * the 2D inside test (the largest component of n). */
     struct { vec3 n; double c; int drop_axis; bool ready; } plane;
 } primitive;
 
+/* The extension keywords that are not primitives, by the stage that
+ * introduces them: a scene records the first line that uses each, so that
+ * an earlier stage can refuse it by name ("scene.nff:3: gloss is introduced
+ * in stage 11_distributed"), as it refuses a primitive kind.  Any line with
+ * the keyword counts, whatever its numbers (`emit 0 0 0`, `aperture 0`): a
+ * stage refuses the keywords it does not know, as it refuses `torus`. */
+typedef enum {
+    FEATURE_EMIT,         /* `emit` */
+    FEATURE_GLOSS,        /* `gloss` */
+    FEATURE_TRANSLUCENCY, /* `translucency` */
+    FEATURE_APERTURE,     /* `aperture` in the v block */
+    FEATURE_FOCUS,        /* `focus` in the v block */
+    FEATURE_MOVE,         /* `move` */
+    FEATURE_COUNT
+} scene_feature;
+
+#define FEATURE_BIT(f) (1u << (f))
+/* Everything stage 11_distributed introduces. */
+#define FEATURES_11                                                                                       \
+    (FEATURE_BIT(FEATURE_EMIT) | FEATURE_BIT(FEATURE_GLOSS) | FEATURE_BIT(FEATURE_TRANSLUCENCY) |         \
+     FEATURE_BIT(FEATURE_APERTURE) | FEATURE_BIT(FEATURE_FOCUS) | FEATURE_BIT(FEATURE_MOVE))
+
 typedef struct {
     char path[512];        /* the file the scene came from, for messages */
+    int feature_line[FEATURE_COUNT]; /* first line using each feature (scene_feature); 0: unused */
     view view;
     bool has_view;
     vec3 background;       /* NFF `b` */
@@ -163,8 +220,11 @@ int scene_add_ball(scene *s, blob_ball b);
 
 vec3 scene_light_color(const scene *s, int i);
 int scene_check_kinds(const scene *s, unsigned allowed, char *err, size_t errlen);
+int scene_check_features(const scene *s, unsigned allowed, char *err, size_t errlen);
 const char *prim_kind_name(prim_kind k);
 const char *prim_kind_stage(prim_kind k);
+const char *scene_feature_name(scene_feature f);
+const char *scene_feature_stage(scene_feature f);
 
 /* ---------------------------------------------------------------- bounds
  *

@@ -21,7 +21,12 @@ static bool is_gltf(const char *path)
 
 int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s)
 {
-    char err[1024];
+    return stage_load_with(opt, allowed_kinds, 0, s);
+}
+
+int stage_load_with(const cli_common *opt, unsigned allowed_kinds, unsigned allowed_features, scene *s)
+{
+    char err[1024], feature_err[1024];
     if (is_gltf(opt->scene) && !(allowed_kinds & PRIM_BIT(PRIM_MESH))) {
         fprintf(stderr, "%s: glTF scenes are introduced in stage %s\n", opt->scene, prim_kind_stage(PRIM_MESH));
         return 1;
@@ -31,8 +36,11 @@ int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s)
         fprintf(stderr, "%s\n", err);
         return 1;
     }
-    if (scene_check_kinds(s, allowed_kinds, err, sizeof err) != 0) {
-        fprintf(stderr, "%s\n", err);
+    /* Of a refused kind and a refused feature, the earlier line is told. */
+    int kind_line = scene_check_kinds(s, allowed_kinds, err, sizeof err);
+    int feature_line = scene_check_features(s, allowed_features, feature_err, sizeof feature_err);
+    if (kind_line || feature_line) {
+        fprintf(stderr, "%s\n", feature_line && (!kind_line || feature_line <= kind_line) ? feature_err : err);
         scene_free(s);
         return 1;
     }

@@ -9,6 +9,13 @@
  *        know ("path:line: cone is introduced in stage 02_intersections"),
  *        applies -W/-H (one of them alone keeps the scene's aspect ratio).
  *        Prints the message and returns 1 on failure, 0 on success.
+ *        It refuses every feature of a later stage (scene_feature).
+ *   stage_load_with(opt, allowed_kinds, allowed_features, s)
+ *        the same, also accepting the features in the bit mask
+ *        allowed_features (FEATURE_BIT()s, FEATURES_11), refusing the others
+ *        ("path:line: gloss is introduced in stage 11_distributed"); of a
+ *        refused kind and a refused feature, the one on the earlier line is
+ *        reported.
  *   stage_render(opt, sample, ctx, s, corners, out)
  *        runs render() at the scene's (overridden) resolution with the
  *        common options (corners: SPD eye rays at pixel corners); prints a
@@ -34,6 +41,7 @@
 #include "scene.h"
 
 int stage_load(const cli_common *opt, unsigned allowed_kinds, scene *s);
+int stage_load_with(const cli_common *opt, unsigned allowed_kinds, unsigned allowed_features, scene *s);
 int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s, bool corners,
                  render_result *out);
 int stage_save(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r);

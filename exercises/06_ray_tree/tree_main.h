@@ -13,6 +13,8 @@
  *
  * A tree_stage (every member may be NULL or 0):
  *   kinds                     the primitive kinds the stage knows (0: NFF's)
+ *   features                  the later stages' features it knows
+ *                             (scene_feature bits, FEATURES_11; 0: none)
  *   options(ctx, table, n)    appends the stage's own options; the new count
  *   apply(ctx, s, program)    checks them, after the scene is loaded: 0, or
  *                             2 after printing a usage error
@@ -38,6 +40,7 @@
 
 typedef struct {
     unsigned kinds;
+    unsigned features;
     int (*options)(void *ctx, cli_option *table, int n);
     int (*apply)(void *ctx, scene *s, const char *program);
     int (*prepare)(void *ctx, scene *s, tracer *tr, const cli_common *opt, const char *program);

@@ -32,7 +32,7 @@ int tree_main(int argc, char **argv, const cli_program *program, const tree_stag
     cli_common opt;
     cli_parse(argc, argv, program, table, n, &opt);
     scene s;
-    if (stage_load(&opt, st->kinds ? st->kinds : PRIM_NFF_KINDS, &s) != 0)
+    if (stage_load_with(&opt, st->kinds ? st->kinds : PRIM_NFF_KINDS, st->features, &s) != 0)
         return 1;
     tracer tr;
     int bad = 0;

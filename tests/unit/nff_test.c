@@ -1462,3 +1462,357 @@ Test(nff, gltf_errors_carry_the_line)
     cr_assert_neq(nff_parse(text, strlen(text), "tests/gltf/x.nff", &s, err, sizeof err), 0);
     cr_assert(strstr(err, "tests/gltf/x.nff:7: tests/gltf/no_such.gltf: cannot open") == err, "%s", err);
 }
+
+/* ------------------------------------------------------------ stage 11's keywords: accepted */
+
+static void assert_material(material m, vec3 emit, double gloss, double translucency)
+{
+    assert_vec(m.emit, emit.x, emit.y, emit.z);
+    cr_assert(m.gloss == gloss && m.translucency == translucency, "gloss %g translucency %g, expected %g %g",
+              m.gloss, m.translucency, gloss, translucency);
+}
+
+/* tests/nff/ok_distributed.nff, value by value (its comments say why). */
+Test(nff, distributed_keywords_read_back)
+{
+    scene s;
+    char err[512];
+    cr_assert_eq(nff_load("tests/nff/ok_distributed.nff", &s, err, sizeof err), 0, "%s", err);
+    cr_assert(s.view.aperture == 0.2 && s.view.focus == 8.25);
+    cr_assert_eq(s.view.hither, 0.1);
+
+    /* The default white made glossy; the `f` of line 15 with emit (changed
+     * in place: no primitive had it yet); its copy without emit; the glass
+     * of line 26 with both lobes (in place again) and its copy with gloss 10. */
+    cr_assert_eq(s.nmaterials, 5);
+    material *m = s.materials;
+    assert_vec(m[0].color, 1, 1, 1);
+    assert_material(m[0], v3(0, 0, 0), 50, 0);
+    assert_vec(m[1].color, 0.8, 0.8, 0.8);
+    cr_assert(m[1].kd == 0.5 && m[1].ks == 0.5 && m[1].shine == 30);
+    assert_material(m[1], v3(4, 4, 3), 0, 0);
+    cr_assert(m[2].kd == 0.5 && m[2].ks == 0.5 && m[2].shine == 30);
+    assert_material(m[2], v3(0, 0, 0), 0, 0);
+    cr_assert(m[3].t == 0.8 && m[3].ior == 1.5);
+    assert_material(m[3], v3(0, 0, 0), 400, 200);
+    cr_assert(m[4].t == 0.8 && m[4].ior == 1.5 && m[4].shine == 100);
+    assert_vec(m[4].color, 0.9, 0.9, 1);
+    assert_material(m[4], v3(0, 0, 0), 10, 200);
+
+    static const struct { prim_kind kind; int line, material; vec3 motion; bool in_csg; } want[] = {
+        {PRIM_SPHERE, 14, 0, {0, 0, 0}, false},  {PRIM_POLYGON, 17, 1, {0, 0, 0}, false},
+        {PRIM_SPHERE, 23, 1, {0, 0.5, 0}, false}, {PRIM_CONE, 25, 2, {0, 0, 0}, false},
+        {PRIM_SPHERE, 31, 3, {0, 0, 0}, true},   {PRIM_SPHERE, 32, 3, {0, 0, 0}, true},
+        {PRIM_CSG, 30, 3, {-1, 0, 0}, false},    {PRIM_SPHERE, 33, 3, {0, 0, 0}, false},
+        {PRIM_SPHERE, 35, 4, {0, 0, 0}, false},
+    };
+    cr_assert_eq(s.nprims, 9);
+    for (int i = 0; i < 9; i++) {
+        const primitive *p = &s.prims[i];
+        cr_assert(p->kind == want[i].kind && p->line == want[i].line && p->material == want[i].material &&
+                      p->in_csg == want[i].in_csg,
+                  "primitive %d: kind %d line %d material %d", i, p->kind, p->line, p->material);
+        assert_vec(p->motion, want[i].motion.x, want[i].motion.y, want[i].motion.z);
+    }
+
+    static const int lines[FEATURE_COUNT] = {
+        [FEATURE_EMIT] = 16, [FEATURE_GLOSS] = 13, [FEATURE_TRANSLUCENCY] = 27,
+        [FEATURE_APERTURE] = 10, [FEATURE_FOCUS] = 11, [FEATURE_MOVE] = 22};
+    for (int f = 0; f < FEATURE_COUNT; f++)
+        cr_assert_eq(s.feature_line[f], lines[f], "feature %s", scene_feature_name((scene_feature)f));
+    scene_free(&s);
+}
+
+Test(nff, without_stage_11_s_keywords_nothing_is_used)
+{
+    scene s;
+    accept(VIEW "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\n", &s);
+    cr_assert(s.view.aperture == 0 && s.view.focus == 0);
+    assert_material(s.materials[0], v3(0, 0, 0), 0, 0);
+    assert_vec(s.prims[0].motion, 0, 0, 0);
+    for (int f = 0; f < FEATURE_COUNT; f++)
+        cr_assert_eq(s.feature_line[f], 0);
+    scene_free(&s);
+}
+
+Test(nff, lens_items_in_any_order_within_the_view)
+{
+    scene s;
+    accept("v focus 3 resolution 8 8 aperture 0 angle 30 up 0 1 0 at 0 0 0 from 0 0 -5\ns 0 0 0 1\n", &s);
+    cr_assert(s.view.aperture == 0 && s.view.focus == 3 && s.view.xres == 8);
+    /* aperture 0 is a pinhole, but the keyword is used all the same */
+    cr_assert(s.feature_line[FEATURE_APERTURE] == 1 && s.feature_line[FEATURE_FOCUS] == 1);
+    scene_free(&s);
+}
+
+Test(nff, a_material_is_copied_only_once_a_primitive_has_it)
+{
+    scene s;
+    /* f, then its changes: one material, changed in place */
+    accept(VIEW "f 1 0 0 1 0 0 0 1\ngloss 5\ntranslucency 3\nemit 1 2 3\ns 0 0 0 1\ns 1 0 0 1\n", &s);
+    cr_assert_eq(s.nmaterials, 1);
+    assert_material(s.materials[0], v3(1, 2, 3), 5, 3);
+    cr_assert(s.prims[0].material == 0 && s.prims[1].material == 0);
+    scene_free(&s);
+
+    /* a change after a primitive: a copy, the primitive keeps the old one */
+    accept(VIEW "f 1 0 0 1 0 0 0 1\ns 0 0 0 1\ngloss 5\ns 1 0 0 1\ngloss 7\ntranslucency 2\ns 2 0 0 1\n", &s);
+    cr_assert_eq(s.nmaterials, 3);
+    assert_material(s.materials[s.prims[0].material], v3(0, 0, 0), 0, 0);
+    assert_material(s.materials[s.prims[1].material], v3(0, 0, 0), 5, 0);
+    assert_material(s.materials[s.prims[2].material], v3(0, 0, 0), 7, 2);
+    for (int i = 0; i < 3; i++)
+        assert_vec(s.materials[i].color, 1, 0, 0);
+    scene_free(&s);
+
+    /* before any `f`: NFF's default white, as a primitive there takes */
+    accept(VIEW "gloss 9\nemit 1 1 1\ns 0 0 0 1\nf 0 1 0 1 0 0 0 1\ns 1 0 0 1\n", &s);
+    cr_assert_eq(s.nmaterials, 2);
+    material d = s.materials[s.prims[0].material];
+    assert_vec(d.color, 1, 1, 1);
+    cr_assert(d.kd == 1 && d.ior == 1);
+    assert_material(d, v3(1, 1, 1), 9, 0);
+    /* an `f` starts over: nothing emitted, perfect lobes */
+    assert_material(s.materials[s.prims[1].material], v3(0, 0, 0), 0, 0);
+    scene_free(&s);
+}
+
+Test(nff, emission_ends_at_f_or_emit_zero)
+{
+    scene s;
+    accept(VIEW "emit 2 2 2\ns 0 0 0 1\nf 1 1 1 1 0 0 0 1\nc 0 0 0 1 0 1 0 0\n"
+                "emit 3 3 3\np 3 0 0 0 1 0 0 0 1 0\nemit 0 0 0\ntorus 0 0 0 0 1 0 1 0.5\n",
+           &s);
+    cr_assert_eq(s.nprims, 4);
+    assert_vec(s.materials[s.prims[0].material].emit, 2, 2, 2);
+    assert_vec(s.materials[s.prims[1].material].emit, 0, 0, 0);
+    assert_vec(s.materials[s.prims[2].material].emit, 3, 3, 3);
+    assert_vec(s.materials[s.prims[3].material].emit, 0, 0, 0);
+    cr_assert_neq(s.prims[2].material, s.prims[3].material);
+    /* the first `emit` line counts, whatever it emits */
+    cr_assert_eq(s.feature_line[FEATURE_EMIT], 8);
+    scene_free(&s);
+
+    accept(VIEW "emit 0 0 0\nc 0 0 0 1 0 1 0 0\n", &s);
+    cr_assert_eq(s.feature_line[FEATURE_EMIT], 8);
+    scene_free(&s);
+}
+
+Test(nff, spheres_polygons_patches_and_gltf_triangles_may_emit)
+{
+    scene s;
+    accept(VIEW "emit 1 1 1\ns 0 0 0 1\np 3 0 0 0 1 0 0 0 1 0\npp 3 0 0 0 0 0 1 1 0 0 0 0 1 0 1 0 0 0 1\n", &s);
+    cr_assert_eq(s.nprims, 3);
+    for (int i = 0; i < 3; i++)
+        assert_vec(s.materials[s.prims[i].material].emit, 1, 1, 1);
+    scene_free(&s);
+
+    char err[512];
+    const char *text = "v\nfrom 0 0 5\nat 0 0 0\nup 0 1 0\nangle 40\nresolution 8 8\n"
+                       "emit 5 5 5\nmove 1 2 3\ngltf ok_cube.gltf\ns 0 0 0 1\n";
+    cr_assert_eq(nff_parse(text, strlen(text), "tests/gltf/m.nff", &s, err, sizeof err), 0, "%s", err);
+    cr_assert_eq(s.nprims, 13);
+    for (int i = 0; i < 12; i++) {
+        cr_assert_eq(s.prims[i].kind, PRIM_MESH);
+        assert_vec(s.materials[s.prims[i].material].emit, 5, 5, 5);
+        assert_vec(s.prims[i].motion, 1, 2, 3); /* every triangle of the line moves */
+    }
+    assert_vec(s.prims[12].motion, 0, 0, 0);
+    cr_assert_eq(s.feature_line[FEATURE_MOVE], 8);
+    scene_free(&s);
+}
+
+Test(nff, move_applies_to_the_next_primitive_only)
+{
+    scene s;
+    accept(VIEW "move 1 2 3\ns 0 0 0 1\ns 1 0 0 1\nmove\n0 0 -1\n# a comment between\np 3 0 0 0 1 0 0 0 1 0\n"
+                "move 0 1 0 c 0 0 0 1 0 1 0 0\n",
+           &s);
+    cr_assert_eq(s.nprims, 4);
+    assert_vec(s.prims[0].motion, 1, 2, 3);
+    assert_vec(s.prims[1].motion, 0, 0, 0);
+    assert_vec(s.prims[2].motion, 0, 0, -1);
+    assert_vec(s.prims[3].motion, 0, 1, 0);
+    cr_assert_eq(s.feature_line[FEATURE_MOVE], 8);
+    scene_free(&s);
+
+    /* a csg moves as a whole: its node, not its operands, nested ones included */
+    accept(VIEW "move 4 0 0\ncsg union\n csg intersection\n  s 0 0 0 1\n  s 1 0 0 1\n box 0 0 0 1 1 1\n", &s);
+    cr_assert_eq(s.nprims, 5);
+    for (int i = 0; i < 4; i++)
+        assert_vec(s.prims[i].motion, 0, 0, 0);
+    cr_assert_eq(s.prims[4].kind, PRIM_CSG);
+    assert_vec(s.prims[4].motion, 4, 0, 0);
+    scene_free(&s);
+}
+
+Test(nff, the_longest_keyword_is_read)
+{
+    scene s;
+    accept(VIEW "translucency 1\ns 0 0 0 1\n", &s);
+    cr_assert_eq(s.materials[0].translucency, 1);
+    scene_free(&s);
+    refuse(VIEW "translucencyx 1\n", "t.nff:8: unknown keyword 'translucencyx'");
+    refuse(VIEW "Gloss 1\n", "t.nff:8: unknown keyword 'Gloss'");
+}
+
+/* ------------------------------------------------------------ stage 11's keywords: refused */
+
+Test(nff, lens_refusals)
+{
+    refuse(VIEW "aperture -0.5\n", "t.nff:8: aperture -0.5 is negative (the lens radius; 0: a pinhole)");
+    refuse(VIEW "focus 0\n", "t.nff:8: focus distance must be > 0 (got 0)");
+    refuse(VIEW "focus -0\n", "t.nff:8: focus distance must be > 0 (got -0)");
+    refuse(VIEW "focus -2\n", "t.nff:8: focus distance must be > 0 (got -2)");
+    refuse(VIEW "aperture nan\n", "t.nff:8: 'nan' is not a finite number");
+    refuse(VIEW "focus inf\n", "t.nff:8: 'inf' is not a finite number");
+    refuse(VIEW "focus 1e999\n", "t.nff:8: '1e999' is not a finite number");
+    refuse(VIEW "aperture\ns 0 0 0 1\n", "t.nff:9: too few numbers for 'aperture' (expects 1)");
+    refuse(VIEW "focus 1 2\n", "t.nff:8: too many numbers for 'focus' (expects 1)");
+    refuse(VIEW "aperture\n", "t.nff:8: truncated file: too few numbers for 'aperture' (expects 1)");
+    refuse(VIEW "aperture 1\nfocus 2\naperture 1\n",
+           "t.nff:10: 'aperture' given twice in the 'v' block (first on line 8)");
+    refuse(VIEW "s 0 0 0 1\nfocus 2\n", "t.nff:9: 'focus' outside a 'v' block");
+    refuse("aperture 1\n" VIEW, "t.nff:1: 'aperture' outside a 'v' block");
+}
+
+Test(nff, material_keyword_refusals)
+{
+    refuse(VIEW "gloss -1\n", "t.nff:8: gloss exponent -1 is negative (0: perfect, larger: sharper)");
+    refuse(VIEW "translucency -3\n", "t.nff:8: translucency exponent -3 is negative (0: perfect, larger: sharper)");
+    refuse(VIEW "gloss nan\n", "t.nff:8: 'nan' is not a finite number");
+    refuse(VIEW "translucency -inf\n", "t.nff:8: '-inf' is not a finite number");
+    refuse(VIEW "gloss 1 2\n", "t.nff:8: too many numbers for 'gloss' (expects 1)");
+    refuse(VIEW "translucency\ns 0 0 0 1\n", "t.nff:9: too few numbers for 'translucency' (expects 1)");
+    refuse(VIEW "emit 1 -1 0\n", "t.nff:8: emitted radiance 1 -1 0 has a negative component");
+    refuse(VIEW "emit 1 1 nan\n", "t.nff:8: 'nan' is not a finite number");
+    refuse(VIEW "emit 1 inf 1\n", "t.nff:8: 'inf' is not a finite number");
+    refuse(VIEW "emit 1 1\ns 0 0 0 1\n", "t.nff:9: too few numbers for 'emit' (expects 3)");
+    refuse(VIEW "emit 1 1 1 1\n", "t.nff:8: too many numbers for 'emit' (expects 3)");
+    refuse(VIEW "emit 1 1\n", "t.nff:8: truncated file: too few numbers for 'emit' (expects 3)");
+}
+
+/* Emitting surfaces are the kinds a light sample can pick a point on. */
+Test(nff, emit_on_a_kind_that_cannot_emit)
+{
+    static const struct { const char *prim, *kind; } kinds[] = {
+        {"c 0 0 0 1 0 1 0 0", "cone"},
+        {"quadric 1 1 1 0 0 0 0 0 0 -1 -2 -2 -2 2 2 2", "quadric"},
+        {"box 0 0 0 1 1 1", "polyhedron"},
+        {"polyhedron 4 -1 0 0 0 0 -1 0 0 0 0 -1 0 1 1 1 2", "polyhedron"},
+        {"torus 0 0 0 0 1 0 1 0.5", "torus"},
+        {"blob 0.5 1 0 0 0 1 1", "blob"},
+        {"bezier 0 0 0 1 0 0 2 0 0 3 0 0 0 1 0 1 1 0 2 1 0 3 1 0 0 2 0 1 2 0 2 2 0 3 2 0 0 3 0 1 3 0 2 3 0 3 3 0",
+         "bezier patch"},
+        {"csg union s 0 0 0 1 s 1 0 0 1", "csg"},
+    };
+    for (size_t i = 0; i < sizeof kinds / sizeof kinds[0]; i++) {
+        char text[1024], message[512];
+        snprintf(text, sizeof text, VIEW "emit 1 1 1\ns 0 0 0 1\n%s\n", kinds[i].prim);
+        snprintf(message, sizeof message,
+                 "t.nff:10: a %s cannot emit light, but the 'emit' on line 8 applies to it (area lights are "
+                 "spheres, polygons, patches and glTF triangles; 'emit 0 0 0' ends it)",
+                 kinds[i].kind);
+        refuse(text, message);
+    }
+    /* the `emit` that is in force is named, not the first one */
+    refuse(VIEW "emit 1 1 1\nemit 0 0 0\nemit 0 2 0\nc 0 0 0 1 0 1 0 0\n",
+           "t.nff:11: a cone cannot emit light, but the 'emit' on line 10 applies to it (area lights are spheres, "
+           "polygons, patches and glTF triangles; 'emit 0 0 0' ends it)");
+}
+
+Test(nff, move_refusals)
+{
+    refuse(VIEW "s 0 0 0 1\nmove 1 0 0\n",
+           "t.nff:9: 'move' before nothing: the file ends without a primitive after it");
+    refuse(VIEW "move 1 0 0\n# only a comment\n",
+           "t.nff:8: 'move' before nothing: the file ends without a primitive after it");
+    static const char *const others[] = {"f 1 1 1 1 0 0 0 1", "l 0 0 0", "b 0 0 0", "emit 1 1 1", "gloss 1",
+                                         "translucency 1", "v", "aperture 1"};
+    for (size_t i = 0; i < sizeof others / sizeof others[0]; i++) {
+        char text[512], message[512], kw[16];
+        sscanf(others[i], "%15s", kw);
+        snprintf(text, sizeof text, VIEW "move 1 0 0\n%s\ns 0 0 0 1\n", others[i]);
+        snprintf(message, sizeof message,
+                 "t.nff:8: 'move' before nothing: '%s' on line 9 is not a primitive (a 'move' stands right before "
+                 "the primitive it moves)",
+                 kw);
+        refuse(text, message);
+    }
+    refuse(VIEW "move 1 0 0\nmove 0 1 0\ns 0 0 0 1\n",
+           "t.nff:9: a second 'move' before one primitive (the first is on line 8)");
+    refuse(VIEW "move 1 nan 0\n", "t.nff:8: 'nan' is not a finite number");
+    refuse(VIEW "move 1 0 1e31\n", "t.nff:8: '1e31' is out of range (at most 1e30 in magnitude)");
+    refuse(VIEW "move 1 0\ns 0 0 0 1\n", "t.nff:9: too few numbers for 'move' (expects 3)");
+    refuse(VIEW "move 1 0 0 0\ns 0 0 0 1\n", "t.nff:8: too many numbers for 'move' (expects 3)");
+    refuse(VIEW "move\n", "t.nff:8: truncated file: too few numbers for 'move' (expects 3)");
+}
+
+Test(nff, stage_11_keywords_inside_a_csg)
+{
+    refuse(VIEW "csg union\ns 0 0 0 1\nmove 1 0 0\ns 1 0 0 1\n",
+           "t.nff:10: 'move' inside a csg: a csg moves as a whole (give 'move' before 'csg')");
+    refuse(VIEW "csg union\nmove 1 0 0\ns 0 0 0 1\ns 1 0 0 1\n",
+           "t.nff:9: 'move' inside a csg: a csg moves as a whole (give 'move' before 'csg')");
+    refuse(VIEW "csg union\ns 0 0 0 1\ngloss 4\ns 1 0 0 1\n",
+           "t.nff:10: 'gloss' inside a csg: its solids take the material current at 'csg' (give 'gloss' before it)");
+    refuse(VIEW "csg union\ns 0 0 0 1\ntranslucency 4\ns 1 0 0 1\n",
+           "t.nff:10: 'translucency' inside a csg: its solids take the material current at 'csg' (give "
+           "'translucency' before it)");
+    refuse(VIEW "csg union\ns 0 0 0 1\nemit 1 1 1\ns 1 0 0 1\n",
+           "t.nff:10: 'emit' inside a csg: a csg cannot emit light");
+}
+
+/* ------------------------------------------------------------ stage 11's keywords: the scene model */
+
+Test(scene, feature_names_and_stages)
+{
+    static const char *const names[FEATURE_COUNT] = {
+        [FEATURE_EMIT] = "emit",         [FEATURE_GLOSS] = "gloss", [FEATURE_TRANSLUCENCY] = "translucency",
+        [FEATURE_APERTURE] = "aperture", [FEATURE_FOCUS] = "focus", [FEATURE_MOVE] = "move"};
+    for (int f = 0; f < FEATURE_COUNT; f++) {
+        cr_assert_str_eq(scene_feature_name((scene_feature)f), names[f]);
+        cr_assert_str_eq(scene_feature_stage((scene_feature)f), "11_distributed");
+        cr_assert(FEATURES_11 & FEATURE_BIT(f));
+    }
+}
+
+Test(scene, check_features_names_the_earliest_refused_line)
+{
+    scene s;
+    char err[256] = "";
+    accept(VIEW "s 0 0 0 1\n", &s);
+    cr_assert_eq(scene_check_features(&s, 0, err, sizeof err), 0);
+    scene_free(&s);
+
+    /* gloss 9, move 10, emit 12, translucency 13, in the file's order */
+    accept(VIEW "f 1 1 1 1 0 0 0 1\ngloss 4\nmove 1 0 0\ns 0 0 0 1\nemit 1 1 1\ntranslucency 2\ns 0 0 0 1\n", &s);
+    cr_assert_eq(scene_check_features(&s, FEATURES_11, err, sizeof err), 0);
+    cr_assert_eq(scene_check_features(&s, 0, err, sizeof err), 9);
+    cr_assert_str_eq(err, "t.nff:9: gloss is introduced in stage 11_distributed");
+    cr_assert_eq(scene_check_features(&s, FEATURE_BIT(FEATURE_GLOSS), err, sizeof err), 10);
+    cr_assert_str_eq(err, "t.nff:10: move is introduced in stage 11_distributed");
+    cr_assert_eq(scene_check_features(&s, FEATURE_BIT(FEATURE_GLOSS) | FEATURE_BIT(FEATURE_MOVE), err, sizeof err),
+                 12);
+    cr_assert_str_eq(err, "t.nff:12: emit is introduced in stage 11_distributed");
+    cr_assert_eq(scene_check_features(&s, FEATURES_11 & ~FEATURE_BIT(FEATURE_TRANSLUCENCY), err, sizeof err), 13);
+    cr_assert_str_eq(err, "t.nff:13: translucency is introduced in stage 11_distributed");
+    /* a null buffer is allowed: the line alone */
+    cr_assert_eq(scene_check_features(&s, 0, NULL, 0), 9);
+    scene_free(&s);
+}
+
+Test(scene, check_kinds_names_the_earliest_refused_line)
+{
+    /* A csg node follows its operands in scene.prims but stands before them
+     * in the file: the node's line is the one told. */
+    scene s;
+    char err[256];
+    accept(VIEW "csg union\ntorus 0 0 0 0 1 0 1 0.5\ntorus 1 0 0 0 1 0 1 0.5\n", &s);
+    cr_assert_eq(scene_check_kinds(&s, PRIM_NFF_KINDS, err, sizeof err), 8);
+    cr_assert_str_eq(err, "t.nff:8: csg is introduced in stage 07_surfaces");
+    cr_assert_eq(scene_check_kinds(&s, PRIM_NFF_KINDS | PRIM_BIT(PRIM_CSG), err, sizeof err), 9);
+    cr_assert_str_eq(err, "t.nff:9: torus is introduced in stage 07_surfaces");
+    cr_assert_eq(scene_check_kinds(&s, PRIM_ALL_KINDS, err, sizeof err), 0);
+    scene_free(&s);
+}

@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <strings.h>
 
 #include "nff.h"
 #include "scene_gltf.h"
@@ -77,9 +78,30 @@ static int die_of(int sig)
 int stage_render(const cli_common *opt, render_sample_fn sample, const void *ctx, const scene *s, bool corners,
                  render_result *out)
 {
-    render_job job = {.width = s->view.xres, .height = s->view.yres, .spp = opt->spp,
-                      .threads = opt->threads, .seed = opt->seed, .quiet = opt->quiet,
-                      .corners = corners, .sample = sample, .ctx = ctx};
+    const render_job how = {.sample = sample, .ctx = ctx, .corners = corners};
+    return stage_render_with(NULL, opt, NULL, &how, s, out);
+}
+
+int stage_render_with(const cli_program *program, const cli_common *opt, const render_cli *rc, const render_job *how,
+                      const scene *s, render_result *out)
+{
+    render_job job = *how;
+    job.width = s->view.xres;
+    job.height = s->view.yres;
+    job.spp = opt->spp;
+    job.threads = opt->threads;
+    job.seed = opt->seed;
+    job.quiet = opt->quiet;
+    if (rc) {
+        if (how->corners && (rc->variance || rc->adaptive_tol > 0)) {
+            fprintf(stderr, "%s: --%s: not with eye rays at pixel corners (SPD): each is traced once\ntry '%s --help'\n",
+                    program->name, rc->variance ? "variance" : "adaptive", program->name);
+            return 2;
+        }
+        job.want_variance = how->want_variance || rc->variance;
+        job.adaptive_tol = rc->adaptive_tol;
+        job.min_spp = rc->min_spp;
+    }
     switch (render(&job, out)) {
     case RENDER_OK:
         return 0;
@@ -100,12 +122,61 @@ int stage_save(const cli_program *program, const cli_common *opt, const scene *s
 int stage_save_extra(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r,
                      const char *extra_json)
 {
+    return stage_save_with(program, opt, NULL, s, r, extra_json);
+}
+
+/* --spp-map: the picture, or the counts themselves as .pfm. */
+static int write_spp_map(const render_cli *rc, int cap, const render_result *r, char *err, size_t errlen)
+{
+    size_t n = strlen(rc->spp_map);
+    if (n >= 4 && strcasecmp(rc->spp_map + n - 4, ".pfm") == 0)
+        return image_write(&r->count, rc->spp_map, err, errlen);
+    image map;
+    if (render_spp_map(&r->count, rc->min_spp, cap, &map) != 0) {
+        snprintf(err, errlen, "%s: out of memory", rc->spp_map);
+        return -1;
+    }
+    int status = image_write(&map, rc->spp_map, err, errlen);
+    image_free(&map);
+    return status;
+}
+
+/* With --adaptive, --stats tells where the samples went: "adaptive": {...},
+ * before the stage's own members. */
+static const char *adaptive_json(const render_cli *rc, const cli_common *opt, const render_result *r,
+                                 const char *extra_json, char *buf, size_t n)
+{
+    if (!rc || !(rc->adaptive_tol > 0))
+        return extra_json;
+    long pixels = (long)r->mean.width * r->mean.height;
+    int k = snprintf(buf, n,
+                     "\"adaptive\": {\"tol\": %.6g, \"min_spp\": %d, \"max_spp\": %d, \"samples\": %llu, "
+                     "\"samples_per_pixel\": %.6g}%s%s",
+                     rc->adaptive_tol, rc->min_spp, opt->spp, (unsigned long long)r->samples,
+                     pixels ? (double)r->samples / pixels : 0.0, extra_json ? ",\n  " : "",
+                     extra_json ? extra_json : "");
+    return k >= 0 && (size_t)k < n ? buf : extra_json;
+}
+
+int stage_save_with(const cli_program *program, const cli_common *opt, const render_cli *rc, const scene *s,
+                    const render_result *r, const char *extra_json)
+{
     char err[1024], fallback[256];
     const char *out = cli_output_path(program, opt, fallback, sizeof fallback);
     if (image_write(&r->mean, out, err, sizeof err) != 0) {
         fprintf(stderr, "%s\n", err);
         return 1;
     }
+    if (rc && rc->variance && image_write(&r->variance_of_mean, rc->variance, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    if (rc && rc->spp_map && write_spp_map(rc, opt->spp, r, err, sizeof err) != 0) {
+        fprintf(stderr, "%s\n", err);
+        return 1;
+    }
+    char json[4096];
+    extra_json = adaptive_json(rc, opt, r, extra_json, json, sizeof json);
     if (opt->stats) {
         stats_info info = {.program = program->name, .scene = s->path, .width = r->mean.width,
                            .height = r->mean.height, .spp = opt->spp, .threads = opt->threads,
@@ -118,9 +189,19 @@ int stage_save_extra(const cli_program *program, const cli_common *opt, const sc
     if (r->st.c[ST_NONFINITE])
         fprintf(stderr, "%s: warning: %llu samples were NaN or Inf (a bug: please report the scene)\n",
                 program->name, (unsigned long long)r->st.c[ST_NONFINITE]);
-    if (!opt->quiet)
+    if (opt->quiet)
+        return 0;
+    if (rc && rc->adaptive_tol > 0)
+        fprintf(stderr, "%s: wrote %s (%d x %d, %.1f spp on average, %d to %d) in %.2f s\n", program->name, out,
+                r->mean.width, r->mean.height, (double)r->samples / ((double)r->mean.width * r->mean.height),
+                rc->min_spp, opt->spp, r->time_s);
+    else
         fprintf(stderr, "%s: wrote %s (%d x %d, %d spp) in %.2f s\n", program->name, out, r->mean.width,
                 r->mean.height, opt->spp, r->time_s);
+    if (rc && rc->variance)
+        fprintf(stderr, "%s: wrote %s (the variance of each pixel's mean)\n", program->name, rc->variance);
+    if (rc && rc->spp_map)
+        fprintf(stderr, "%s: wrote %s (samples per pixel)\n", program->name, rc->spp_map);
     return 0;
 }
 

@@ -29,6 +29,21 @@
  *   stage_run(program, opt, sample, ctx, s, corners)
  *        the rest of a simple stage's main(): stage_render, stage_save,
  *        and scene_free(s); returns the exit status.
+ *   stage_render_with(program, opt, rc, how, s, out)
+ *        stage_render for stages with render.h's options (11 on): `how` is
+ *        the stage's part of the job (sample or pixel_sample, ctx,
+ *        corners); size, spp, threads, seed and --quiet come from opt,
+ *        want_variance, adaptive_tol and min_spp from rc (after
+ *        render_apply_options; NULL: none).  --variance, --adaptive or
+ *        --spp-map with corners (SPD) is a usage error (2): a corner ray
+ *        is traced once.
+ *   stage_save_with(program, opt, rc, s, result, extra_json)
+ *        stage_save_extra, then --variance (result->variance_of_mean) and
+ *        --spp-map (render_spp_map, or the counts as .pfm), each written
+ *        atomically after the image; with --adaptive, --stats gains
+ *        "adaptive": {"tol", "min_spp", "max_spp", "samples" (in all),
+ *        "samples_per_pixel" (their mean)} and the line written names the
+ *        mean samples per pixel.  rc NULL: stage_save_extra.
  *   stage_fail(s, message)
  *        for a scene a lesson cannot use: prints "path: message", frees s,
  *        returns 1.
@@ -49,6 +64,10 @@ int stage_save(const cli_program *program, const cli_common *opt, const scene *s
  * "\"accel\": {...}", see accel_info_json). */
 int stage_save_extra(const cli_program *program, const cli_common *opt, const scene *s, const render_result *r,
                      const char *extra_json);
+int stage_render_with(const cli_program *program, const cli_common *opt, const render_cli *rc, const render_job *how,
+                      const scene *s, render_result *out);
+int stage_save_with(const cli_program *program, const cli_common *opt, const render_cli *rc, const scene *s,
+                    const render_result *r, const char *extra_json);
 int stage_run(const cli_program *program, const cli_common *opt, render_sample_fn sample, const void *ctx, scene *s,
               bool corners);
 /* Prints "path: message", frees the scene and returns 1 (bad input). */

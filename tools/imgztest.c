@@ -8,6 +8,9 @@
  *               difference is.
  * Run:          build/bin/imgztest out.pfm ref.pfm ref_var.pfm --n 64 --ref-n 4096 \
  *                   --test-var out_var.pfm --zmap z.png
+ *               With --of-mean the variance files hold the variance of each
+ *               pixel's mean, as a stage's --variance writes them (sample
+ *               variance / n): they are multiplied by --n and --ref-n.
  * Exit:         0 pass, 1 fail or an unreadable image, 2 bad usage.
  */
 #include <stdbool.h>
@@ -20,8 +23,8 @@
 #include "imgcmp.h"
 
 static const char USAGE[] =
-    "usage: imgztest TEST REF REFVAR --n N --ref-n N [--test-var TESTVAR] [--alpha A] [--min-pass F]\n"
-    "                [--zmap OUT.png] [--quiet]\n";
+    "usage: imgztest TEST REF REFVAR --n N --ref-n N [--test-var TESTVAR] [--of-mean] [--alpha A]\n"
+    "                [--min-pass F] [--zmap OUT.png] [--quiet]\n";
 static const char HELP[] =
     "Test whether render TEST (the mean of N samples per pixel) and reference REF\n"
     "(the mean of --ref-n samples, REFVAR the per-pixel variance of those samples)\n"
@@ -34,6 +37,9 @@ static const char HELP[] =
     "  --ref-n N          samples per pixel of REF (>= 2)\n"
     "  --test-var FILE    the per-pixel sample variance of TEST's samples; without it\n"
     "                     TEST is taken to have REF's variance (the same estimator)\n"
+    "  --of-mean          REFVAR and TESTVAR hold the variance of each pixel's mean\n"
+    "                     (a stage's --variance file: sample variance / n); they are\n"
+    "                     multiplied by --ref-n and --n\n"
     "  --alpha A          chance that a correct render has any channel fail, 0 < A < 1\n"
     "                     (default 0.01)\n"
     "  --min-pass F       fraction of channels that must pass, 0..1 (default 0.9975)\n"
@@ -48,7 +54,7 @@ typedef struct {
     const char *test, *ref, *ref_var, *test_var, *zmap;
     int n, ref_n;
     imgcmp_ztest_params params;
-    bool quiet;
+    bool quiet, of_mean;
 } options;
 
 static const cli_tool TOOL = {"imgztest", USAGE, HELP};
@@ -86,6 +92,8 @@ static int parse_options(int argc, char **argv, options *opt)
         int done;
         if (strcmp(arg, "--quiet") == 0) {
             opt->quiet = true;
+        } else if (strcmp(arg, "--of-mean") == 0) {
+            opt->of_mean = true;
         } else if ((value = cli_option_value(argc, argv, &i, "--n", &missing))) {
             if (!parse_int(value, 1, &opt->n))
                 return cli_tool_usage_error(&TOOL, "--n wants a whole number >= 1, not ", value);
@@ -143,6 +151,13 @@ static void report(const options *opt, const imgcmp_ztest_result *r, image *cons
            r->worst_x, r->worst_y, CHANNEL[r->worst_c], pass ? "PASS" : "FAIL");
 }
 
+/* A variance of the mean (s^2 / n) back to the sample variance s^2. */
+static void scale_image(image *img, double factor)
+{
+    for (size_t i = 0; i < (size_t)img->width * img->height * 3; i++)
+        img->rgb[i] = (float)(img->rgb[i] * factor);
+}
+
 static int write_zmap(const options *opt, const imgcmp_estimate *test, const imgcmp_estimate *ref)
 {
     image map = {0};
@@ -172,6 +187,12 @@ int main(int argc, char **argv)
                 image_free(images[j]);
             return 1;
         }
+
+    if (opt.of_mean) {
+        scale_image(&ref_var, opt.ref_n);
+        if (opt.test_var)
+            scale_image(&var, opt.n);
+    }
 
     /* ---------------------------------------------------------------- Test */
     imgcmp_estimate test = {&mean, opt.test_var ? &var : NULL, opt.n};

@@ -121,7 +121,7 @@ static estimate direct_light(int n, double time)
         rng g = rng_for_sample(SEED, 0, 0, i);
         sampler sm;
         sampler_start(&sm, SAMPLER_RANDOM, n, SEED, 0, 0, i, &g);
-        vec3 v = area_light_direct(&c, &al, &h, r, &OPAQUE, &sm, 1, &st);
+        vec3 v = area_light_direct(&c, &al, &h, r, &OPAQUE, &sm, 1, true, &st);
         cr_assert(isfinite(v.x) && isfinite(v.y) && isfinite(v.z) && v.x >= 0, "sample %d: (%g, %g, %g)", i, v.x,
                   v.y, v.z);
         e.sum = v3_add(e.sum, v);
@@ -266,7 +266,7 @@ static vec3 albedo(const material *m, vec3 wo)
         for (int j = 0; j < nphi; j++) {
             double phi = 2 * RT_PI * (j + 0.5) / nphi;
             vec3 wi = v3(sn * cos(phi), sn * sin(phi), c);
-            sum = v3_add(sum, v3_scale(area_brdf(m, N, wo, wi), c));
+            sum = v3_add(sum, v3_scale(area_brdf(m, N, wo, wi, true), c));
         }
     }
     return v3_scale(sum, 2 * RT_PI / ((double)nc * nphi));

@@ -132,7 +132,7 @@ static int grid_columns(int n)
 static void jittered_stratum(const sampler *sm, uint64_t h, int nx, int ny, double *u, double *v)
 {
     uint64_t jitter = mix64(h + (uint64_t)sm->index); /* this sample's own bits in this slot */
-    /* BEGIN SOLUTION 11.5: stratification: the stratum of this sample, jittered inside it */
+    /* BEGIN SOLUTION 11.7: stratification: the stratum of this sample, jittered inside it */
     int stratum = (int)permutation_element((uint32_t)sm->index, (uint32_t)(nx * ny), (uint32_t)h);
     int sx = stratum % nx, sy = stratum / nx;
     *u = (sx + unit((uint32_t)jitter)) / nx;

@@ -52,6 +52,18 @@ static void report(const char *program, const accel *a, int items)
             a->info.shape[0] ? ": " : "", a->info.shape, a->info.build_s);
 }
 
+int accelerated_build(const accel_cli *c, const accel_method *const *methods, int nmethods,
+                      const accel_items *items, const char *program, bool quiet, accel *out)
+{
+    const accel_method *method;
+    int bad = accel_apply_options(c, methods, nmethods, items->n, program, &method);
+    if (bad == 0)
+        bad = accel_build(method, items, out);
+    if (bad == 0 && !quiet)
+        report(program, out, items->n);
+    return bad;
+}
+
 /* The structure over the scene's items answers every ray's question. */
 static int prepare(void *ctx, scene *s, tracer *tr, const cli_common *opt, const char *program)
 {
@@ -60,17 +72,13 @@ static int prepare(void *ctx, scene *s, tracer *tr, const cli_common *opt, const
         fprintf(stderr, "%s: out of memory (or a primitive without finite bounds) making the items\n", s->path);
         return 1;
     }
-    const accel_method *method;
-    int bad = accel_apply_options(&ac->ac, ac->methods, ac->offer->nmethods, ac->it.items.n, program, &method);
-    if (bad == 0)
-        bad = accel_build(method, &ac->it.items, &ac->a);
+    int bad = accelerated_build(&ac->ac, ac->methods, ac->offer->nmethods, &ac->it.items, program, opt->quiet,
+                                &ac->a);
     if (bad != 0) {
         surfaces_items_free(&ac->it);
         return bad;
     }
     ac->built = true;
-    if (!opt->quiet)
-        report(program, &ac->a, ac->it.items.n);
     tr->ctx.query = accel_query(&ac->a);
     return 0;
 }

@@ -56,7 +56,10 @@ static void print_help(const cli_program *p, const cli_option *extra, int nextra
     printf("  SCENE                    NFF scene file, .nff or .nff.xz (default: %s)\n", p->default_scene);
     printf("  -o FILE                  output image: .png, .pfm or .ppm (default: %s.png)\n", p->name);
     printf("  -W N, -H N               override the scene's resolution (1..%d)\n", SCENE_MAX_RES);
-    printf("  --spp N                  samples per pixel (default 1: the pixel centre)\n");
+    if (p->default_spp > 1)
+        printf("  --spp N                  samples per pixel (default %d)\n", p->default_spp);
+    else
+        printf("  --spp N                  samples per pixel (default 1: the pixel centre)\n");
     printf("  --threads N              worker threads (default: all %d cores); the image is the same for any N\n",
            cli_default_threads());
     printf("  --seed N                 random seed (default 1)\n");
@@ -379,7 +382,7 @@ static const cli_option *find(const cli_option *t, int n, const char *name)
 int cli_try_parse(int argc, char **argv, const cli_program *p, const cli_option *extra, int nextra, cli_common *out,
                   char *err, size_t errlen)
 {
-    *out = (cli_common){.scene = p->default_scene, .spp = 1, .threads = cli_default_threads(),
+    *out = (cli_common){.scene = p->default_scene, .spp = p->default_spp > 1 ? p->default_spp : 1, .threads = cli_default_threads(),
                         .max_depth = 5, .seed = 1};
     cli_option common[16];
     int width = 0, height = 0;

@@ -80,6 +80,7 @@ typedef struct {
     const char *name;          /* "01_ray_casting" */
     const char *title;         /* one line for --help */
     const char *default_scene; /* path used when no SCENE is given */
+    int default_spp;           /* --spp when not given (0: 1, the pixel centre); a noisy stage's own */
 } cli_program;
 
 typedef struct {

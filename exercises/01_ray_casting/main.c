@@ -10,7 +10,7 @@ int main(int argc, char **argv)
 {
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"01_ray_casting", "ray casting: a camera, a pixel plane and the nearest sphere",
-                                 RT_SCENE_DIR "/01_ray_casting.nff"};
+                                 RT_SCENE_DIR "/01_ray_casting.nff", 0};
     cli_common opt;
     cli_parse(argc, argv, &program, NULL, 0, &opt);
     scene s;

@@ -11,7 +11,7 @@ int main(int argc, char **argv)
 {
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"04_shadow_rays", "shadow rays: a point is lit only if nothing blocks the light",
-                                 RT_SCENE_DIR "/04_shadow_rays.nff"};
+                                 RT_SCENE_DIR "/04_shadow_rays.nff", 0};
     double bias = -1;
     int mode = SHADOW_OPAQUE;
     cli_option extra[2];

@@ -10,6 +10,6 @@
 int main(int argc, char **argv)
 {
     const cli_program program = {"06_ray_tree", "the ray tree: every ray behind one pixel, and how trees grow",
-                                 RT_SCENE_DIR "/06_ray_tree.nff"};
+                                 RT_SCENE_DIR "/06_ray_tree.nff", 0};
     return tree_main(argc, argv, &program, NULL);
 }

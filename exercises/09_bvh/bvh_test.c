@@ -1479,7 +1479,7 @@ Test(bvh, options_parse)
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
     char *argv[] = {"09_bvh", "--bvh-leaf", "15", "--bvh-bins=2", "--bvh-ci", "0.5", "--bvh", "binary", NULL};
-    cli_program prog = {"09_bvh", "test", "scene.nff"};
+    cli_program prog = {"09_bvh", "test", "scene.nff", 0};
     cli_common common;
     cli_parse(8, argv, &prog, table, n, &common);
     cr_assert_eq(p.max_leaf, 15);
@@ -1520,7 +1520,7 @@ Test(bvh, option_out_of_range_is_a_usage_error, .exit_code = 2)
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
     char *argv[] = {"09_bvh", "--bvh-leaf", "16", NULL};
-    cli_program prog = {"09_bvh", "test", "scene.nff"};
+    cli_program prog = {"09_bvh", "test", "scene.nff", 0};
     cli_common common;
     cli_parse(3, argv, &prog, table, n, &common);
 }
@@ -1531,7 +1531,7 @@ Test(bvh, too_many_bins_is_a_usage_error, .exit_code = 2)
     bvh_params p;
     int n = bvh_add_options(table, 0, &p);
     char *argv[] = {"09_bvh", "--bvh-bins=65", NULL};
-    cli_program prog = {"09_bvh", "test", "scene.nff"};
+    cli_program prog = {"09_bvh", "test", "scene.nff", 0};
     cli_common common;
     cli_parse(2, argv, &prog, table, n, &common);
 }

@@ -16,7 +16,7 @@
 int main(int argc, char **argv)
 {
     const cli_program program = {"10_kdtree", "kd-trees and octrees: spatial subdivision walked front to back",
-                                 RT_SCENE_DIR "/10_kdtree.nff"};
+                                 RT_SCENE_DIR "/10_kdtree.nff", 0};
     accel_offer offer = {0};
     grid_offer(&offer);
     hgrid_offer(&offer);

@@ -12,7 +12,7 @@ int main(int argc, char **argv)
 {
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"02_intersections", "ray-surface intersections: every NFF primitive",
-                                 RT_SCENE_DIR "/02_intersections.nff"};
+                                 RT_SCENE_DIR "/02_intersections.nff", 0};
     static const char *const shows[] = {"normal", "color", NULL};
     int show = SHOW_NORMAL;
     const cli_option extra[] = {

@@ -11,7 +11,7 @@ int main(int argc, char **argv)
 {
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"03_phong", "Phong illumination with coloured point lights (no shadows)",
-                                 RT_SCENE_DIR "/03_phong.nff"};
+                                 RT_SCENE_DIR "/03_phong.nff", 0};
     double ambient = -1;
     const cli_option extra[] = {
         {"ambient", OPT_DOUBLE, &ambient, "A", "ambient light intensity (default: the scene's, 0.1)", NULL, 0, 1},

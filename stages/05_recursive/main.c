@@ -12,7 +12,7 @@ int main(int argc, char **argv)
 {
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"05_recursive", "recursive ray tracing: local + Ks x reflected + T x transmitted",
-                                 RT_SCENE_DIR "/05_recursive.nff"};
+                                 RT_SCENE_DIR "/05_recursive.nff", 0};
     cli_option extra[8];
     recursive_cli rc;
     int nextra = recursive_add_options(extra, 0, &rc);

@@ -36,7 +36,7 @@ static int prepare(void *ctx, scene *s, tracer *tr, const cli_common *opt, const
 int main(int argc, char **argv)
 {
     const cli_program program = {"07_surfaces", "more surfaces: quadrics, polyhedra, CSG, tori, blobs, Bezier patches",
-                                 RT_SCENE_DIR "/07_surfaces.nff"};
+                                 RT_SCENE_DIR "/07_surfaces.nff", 0};
     surfaces_stage st;
     const tree_stage stage = {.kinds = PRIM_ALL_KINDS, .options = options, .apply = apply, .prepare = prepare,
                               .ctx = &st};

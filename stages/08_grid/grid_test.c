@@ -476,7 +476,7 @@ Test(grid, options_set_defaults_and_parse)
     grid_params d = grid_default_params();
     cr_assert(p.rule == d.rule && p.density == d.density && p.max_cells_axis == d.max_cells_axis);
     char *argv[] = {"08_grid", "--grid-res", "woo", "--grid-density=3.5", NULL};
-    cli_program prog = {"08_grid", "test", "scene.nff"};
+    cli_program prog = {"08_grid", "test", "scene.nff", 0};
     cli_common common;
     cli_parse(4, argv, &prog, table, n, &common);
     cr_assert_eq(p.rule, GRID_RES_WOO);

@@ -318,7 +318,7 @@ Test(hgrid, options_set_defaults_and_parse)
     cr_assert(p.max_items_leaf == d.max_items_leaf && p.max_depth == d.max_depth && p.top.rule == d.top.rule &&
               p.top.density == d.top.density);
     char *argv[] = {"08_grid", "--hgrid-leaf", "20", "--hgrid-depth", "1", "--hgrid-density", "1.5", NULL};
-    cli_program prog = {"08_grid", "test", "scene.nff"};
+    cli_program prog = {"08_grid", "test", "scene.nff", 0};
     cli_common common;
     cli_parse(7, argv, &prog, table, n, &common);
     cr_assert_eq(p.max_items_leaf, 20);

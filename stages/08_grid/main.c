@@ -12,7 +12,7 @@
 int main(int argc, char **argv)
 {
     const cli_program program = {"08_grid", "acceleration by uniform and hierarchical grids",
-                                 RT_SCENE_DIR "/08_grid.nff"};
+                                 RT_SCENE_DIR "/08_grid.nff", 0};
     accel_offer offer = {0};
     hgrid_offer(&offer);
     grid_offer(&offer);

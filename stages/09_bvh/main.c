@@ -15,7 +15,7 @@
 int main(int argc, char **argv)
 {
     const cli_program program = {"09_bvh", "bounding volume hierarchies with the surface area heuristic",
-                                 RT_SCENE_DIR "/09_bvh.nff.xz"};
+                                 RT_SCENE_DIR "/09_bvh.nff.xz", 0};
     accel_offer offer = {0};
     grid_offer(&offer);
     hgrid_offer(&offer);

@@ -29,7 +29,7 @@ int main(int argc, char **argv)
     /* -------------------------------------------------------------- Setup */
     const cli_program program = {"11_distributed",
                                  "distributed ray tracing: soft shadows, gloss, depth of field, motion blur",
-                                 RT_SCENE_DIR "/11_distributed.nff"};
+                                 RT_SCENE_DIR "/11_distributed.nff", 64};
     accel_offer offer = {0};
     grid_offer(&offer);
     hgrid_offer(&offer);

@@ -21,7 +21,7 @@ static void make_tmp(void)
     mkdir(TMP, 0777);
 }
 
-static const cli_program prog = {"00_test", "a test", "default.nff"};
+static const cli_program prog = {"00_test", "a test", "default.nff", 0};
 
 static void parse(int argc, char **argv, cli_common *c, const cli_option *extra, int nextra)
 {
@@ -49,6 +49,18 @@ Test(cli, defaults)
     cr_assert_eq(c.seed, 1u);
     cr_assert(c.threads >= 1);
     cr_assert(!c.quiet);
+}
+
+Test(cli, a_noisy_stage_has_its_own_default_spp)
+{
+    static const cli_program noisy = {"11_test", "a noisy stage", "default.nff", 64};
+    char *argv[] = {"11_test", NULL}, *given[] = {"11_test", "--spp", "4", NULL};
+    cli_common c;
+    char err[256];
+    cr_assert_eq(cli_try_parse(1, argv, &noisy, NULL, 0, &c, err, sizeof err), CLI_OK);
+    cr_assert_eq(c.spp, 64);
+    cr_assert_eq(cli_try_parse(3, given, &noisy, NULL, 0, &c, err, sizeof err), CLI_OK);
+    cr_assert_eq(c.spp, 4, "--spp given wins");
 }
 
 Test(cli, every_common_option)
@@ -297,7 +309,7 @@ Test(cli, the_default_output_is_checked_too)
     char buf[64], err[512];
     cli_common c = {0};
     cr_assert_str_eq(cli_output_path(&prog, &c, buf, sizeof buf), "00_test.png");
-    const cli_program nowhere = {"no/such/folder/00_test", "a test", "default.nff"};
+    const cli_program nowhere = {"no/such/folder/00_test", "a test", "default.nff", 0};
     cr_assert_neq(cli_check_outputs(&nowhere, &c, err, sizeof err), 0);
     cr_assert_str_eq(err, "the default -o no/such/folder/00_test.png: no such folder 'no/such/folder'");
 }

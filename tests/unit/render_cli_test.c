@@ -26,7 +26,7 @@ static void make_tmp(void)
     mkdir(TMP, 0777);
 }
 
-static const cli_program prog = {"11_test", "a test", "default.nff"};
+static const cli_program prog = {"11_test", "a test", "default.nff", 0};
 
 /* Parses argv (NULL-terminated, the program name first) with the four
  * options: the parser's status. */

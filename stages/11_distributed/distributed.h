@@ -13,7 +13,8 @@
  * What one sample computes, trace() at a ray of depth k:
  *   - a miss: the background;
  *   - a hit on an emitting surface: its radiance, and nothing more (the
- *     slide's stop rule "hits a light source");
+ *     stop rule of the slide "Terminating Ray-Tracing": the ray
+ *     intersects a light source);
  *   - otherwise stage 04's Phong with shadow rays for the point lights (and
  *     the ambient term), plus the area lights' direct light with
  *     `light_samples` samples per light at the eye ray's hit and one at

@@ -65,7 +65,9 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
                 if (v3_length2(normal) == 0)
                     normal = c;
                 if (v3_dot(c, normal) < 0) {
-                    snprintf(err, errlen, "%s:%d: an emitting polygon must be convex (it is sampled as a fan of triangles)",
+                    snprintf(err, errlen,
+                             "%s:%d: an emitting polygon must be convex (it is sampled as a fan of triangles "
+                             "from its first vertex, and this one folds over)",
                              s->path, p->line);
                     area_lights_free(out);
                     return -1;

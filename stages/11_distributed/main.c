@@ -59,7 +59,8 @@ int main(int argc, char **argv)
     double aperture, focus;
     surfaces sf = {.s = &s};
     if (rc.spd) {
-        fprintf(stderr, "%s: --spd is Haines' procedure for stages 05-10 (one ray per pixel corner)\n", program.name);
+        fprintf(stderr, "%s: --spd is Haines' procedure of stages 05-10 (one ray per pixel corner), not a sampler\n"
+                        "try '%s --help'\n", program.name, program.name);
         scene_free(&s);
         return 2;
     }

@@ -22,6 +22,7 @@ renders_in_07() { # SCENE NAME
 }
 for scene in scenes/*.nff scenes/*.nff.xz scenes/test/*.nff tests/gltf/include.nff; do
     name=$(basename "$scene" | sed 's/\.nff.*//')
+    case "$name" in 11_*) continue ;; esac # stage 11's keywords: below
     check "07 renders $scene (what the structures are compared with)" renders_in_07 "$scene" "$name" || continue
     for acc in none grid hgrid octree bvh kdtree; do
         check "10_kdtree --accel $acc: $scene as stage 07 (image bit for bit, counters)" same_as_07 "$scene" "$name" 10_kdtree "$acc"
@@ -33,6 +34,29 @@ for scene in scenes/08_grid.nff scenes/08_stadium.nff.xz scenes/09_bvh.nff.xz; d
     check "08_grid --accel hgrid: $scene as stage 07" same_as_07 "$scene" "$name" 08_grid hgrid
     check "09_bvh --accel bvh: $scene as stage 07" same_as_07 "$scene" "$name" 09_bvh bvh
 done
+# Stage 11's scenes (area lights, gloss, a lens, moving primitives, whose
+# boxes the structures must sweep) at a fixed seed: every structure gives the
+# linear search's image and counters bit for bit.
+same_as_none_11() { # SCENE NAME ACCEL [OPTIONS...]
+    local a="$out/acc11-$2-$3" n="$out/acc11-$2-none"
+    if [ ! -e "$n.pfm" ]; then
+        "$bin/11_distributed" --quiet --accel none -W 40 -H 30 --spp 4 -o "$n.pfm" --stats "$n.json" "$1" || return 1
+    fi
+    "$bin/11_distributed" --quiet --accel "$3" "${@:4}" -W 40 -H 30 --spp 4 -o "$a.pfm" --stats "$a.json" "$1" ||
+        return 1
+    cmp -s "$n.pfm" "$a.pfm" || { echo "  $("$bin/imgdiff" "$a.pfm" "$n.pfm" --tol 0)"; return 1; }
+    counters_but_accel "$n.json" >"$n.counters" && [ -s "$n.counters" ] && counters_but_accel "$a.json" >"$a.counters" &&
+        diff "$n.counters" "$a.counters" >/dev/null
+}
+for scene in scenes/11_*.nff; do
+    name=$(basename "$scene" .nff)
+    for acc in grid hgrid octree bvh kdtree; do
+        check "11_distributed --accel $acc: $scene as --accel none (image bit for bit, counters)" \
+            same_as_none_11 "$scene" "$name" "$acc"
+    done
+done
+check "11_distributed --accel bvh --bvh binary: scenes/11_motion.nff as --accel none" \
+    same_as_none_11 scenes/11_motion.nff 11_motion-binary bvh --bvh binary
 run_cases tests/cases/accel.txt
 havran_figures() {
     "$bin/10_kdtree" --quiet --accel kdtree -W 32 -o "$out/x.png" --stats "$out/kd.json" scenes/10_kdtree.nff || return 1

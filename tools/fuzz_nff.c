@@ -102,6 +102,11 @@ static void check_prim(const scene *s, const primitive *p)
         CHECK(PRIM_SOLID_KINDS & PRIM_BIT(s->prims[p->u.csg.right].kind));
         break;
     }
+    case PRIM_MESH:
+        CHECK(p->u.poly.count == 3 && p->u.poly.first >= 0 && p->u.poly.first + 3 <= s->nverts);
+        for (int k = p->u.poly.first; k < p->u.poly.first + 3; k++)
+            CHECK(v3_is_finite(s->verts[k]));
+        break;
     default:
         CHECK(!"unknown kind");
     }
@@ -122,10 +127,45 @@ static void check_csg_operands(const scene *s)
     free(uses);
 }
 
+static void check_stage11(const scene *s)
+{
+    CHECK(s->view.aperture >= 0 && isfinite(s->view.aperture));
+    CHECK(s->view.focus >= 0 && isfinite(s->view.focus));
+    for (int i = 0; i < s->nmaterials; i++) {
+        const material *m = &s->materials[i];
+        CHECK(v3_is_finite(m->emit) && m->emit.x >= 0 && m->emit.y >= 0 && m->emit.z >= 0);
+        CHECK(m->gloss >= 0 && isfinite(m->gloss) && m->translucency >= 0 && isfinite(m->translucency));
+    }
+    unsigned emitters = PRIM_BIT(PRIM_SPHERE) | PRIM_BIT(PRIM_POLYGON) | PRIM_BIT(PRIM_PATCH) | PRIM_BIT(PRIM_MESH);
+    for (int i = 0; i < s->nprims; i++) {
+        const primitive *p = &s->prims[i];
+        const material *m = &s->materials[p->material];
+        bool emits = m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0;
+        CHECK(!emits || ((emitters & PRIM_BIT(p->kind)) && !p->in_csg));
+        CHECK(v3_is_finite(p->motion));
+        CHECK(!p->in_csg || (p->motion.x == 0 && p->motion.y == 0 && p->motion.z == 0));
+        bool moves = p->motion.x != 0 || p->motion.y != 0 || p->motion.z != 0;
+        CHECK(!moves || (s->feature_line[FEATURE_MOVE] > 0 && s->feature_line[FEATURE_MOVE] <= p->line));
+        CHECK(!emits || (s->feature_line[FEATURE_EMIT] > 0 && s->feature_line[FEATURE_EMIT] <= p->line));
+    }
+    for (int f = 0; f < FEATURE_COUNT; f++)
+        CHECK(s->feature_line[f] >= 0);
+    CHECK((s->view.aperture == 0 || s->feature_line[FEATURE_APERTURE] > 0));
+    CHECK((s->view.focus == 0 || s->feature_line[FEATURE_FOCUS] > 0));
+    char err[256];
+    int line = scene_check_features(s, 0, err, sizeof err);
+    int any = 0;
+    for (int f = 0; f < FEATURE_COUNT; f++)
+        any |= s->feature_line[f] != 0;
+    CHECK((line != 0) == (any != 0));
+    CHECK(scene_check_features(s, FEATURES_11, err, sizeof err) == 0);
+}
+
 static void check_accepted(const scene *s)
 {
     CHECK(s->has_view);
     check_view(&s->view);
+    check_stage11(s);
     for (int i = 0; i < s->nmaterials; i++)
         CHECK(s->materials[i].ior > 0 && s->materials[i].kd >= 0 && s->materials[i].t >= 0);
     for (int i = 0; i < s->nlights; i++)

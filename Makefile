@@ -252,6 +252,21 @@ bench:
 	@BUILD='$(BUILD)' SPD_DIR='$(SPD_DIR)' BENCH_QUICK='$(BENCH_QUICK)' tools/bench
 # ---------------------------------------------------------------- end of rtbench and make bench
 
+# make charts: speed against accuracy of stage 11's samplers (tools/charts):
+# error against spp and against render time, with and without --adaptive, on
+# scenes/11_edges.nff and stage 11's default scene; build/charts/*.csv,
+# charts.md (also printed) and the PNGs, which it copies into docs/ (the
+# README shows them); ~4 min on 2 cores, less once the references are made
+.PHONY: charts
+charts:
+	@tools/install-deps bench
+	@$(MAKE) --no-print-directory $(BUILD)/bin/11_distributed
+	@BUILD='$(BUILD)' tools/charts
+	@for f in $(BUILD)/charts/11_edges_spp.png $(BUILD)/charts/11_edges_time.png \
+	          $(BUILD)/charts/11_default_spp.png $(BUILD)/charts/11_default_time.png; do \
+	    if [ -e "$$f" ]; then cp "$$f" docs/; else echo "charts: no $$f (no gnuplot?): docs/ left as it was" >&2; fi; \
+	done
+
 clean:
 	rm -rf $(BUILD)
 

@@ -28,39 +28,59 @@ static void count_ray(stats *st, int depth)
     st->rays_by_depth[depth < STATS_MAX_DEPTH ? depth : STATS_MAX_DEPTH]++;
 }
 
+/* The glossy bounce a ray leaves from: where, the density its direction
+ * was drawn with, and how many light samples lit that point (arealight.h:
+ * if the ray meets an area light, it gets the balance heuristic's share). */
+typedef struct {
+    vec3 p;
+    double pdf;
+    int light_samples;
+} bounce;
+
+static vec3 trace_ray(const distributed *d, const tracer *tr, ray r, int depth, double weight, sampler *sm,
+                      const bounce *from, stats *st);
+
 /* The perfect direction `axis` perturbed by a lobe of exponent g (0: not at
  * all); the weight lobe / pdf, 0 when the ray would leave on the wrong side
- * (the sign of `side` · dir must be positive). */
-static double perturb(vec3 axis, double g, vec3 side, sampler *sm, vec3 *dir)
+ * (the sign of `side` · dir must be positive); *pdf the density it was drawn
+ * with (0 for a perfect direction). */
+static double perturb(vec3 axis, double g, vec3 side, sampler *sm, vec3 *dir, double *pdf)
 {
     *dir = axis;
+    *pdf = 0;
     if (g <= 0)
         return 1;
     double u, v;
     sampler_2d(sm, &u, &v);
-    double pdf = gloss_perturb(axis, g, u, v, dir);
-    if (!(pdf > 0) || v3_dot(*dir, side) <= 0)
+    *pdf = gloss_perturb(axis, g, u, v, dir);
+    if (!(*pdf > 0) || v3_dot(*dir, side) <= 0)
         return 0;
-    return gloss_lobe(axis, g, *dir) / pdf;
+    return gloss_lobe(axis, g, *dir) / *pdf;
 }
 
 /* A reflected or transmitted ray from h, as stage 05's spawn: it leaves
  * from the hit moved off the surface to the side it goes, weight × factor. */
 static vec3 spawn(const distributed *d, const tracer *tr, bool reflect, const hit *h, vec3 side, vec3 dir,
-                  int depth, double weight, double factor, sampler *sm, stats *st)
+                  int depth, double weight, double factor, sampler *sm, const bounce *from, stats *st)
 {
     ray r = {shadow_origin(h->p, side, tr->shadow.bias), dir, tr->ctx.time};
     st->c[reflect ? ST_REFLECT_RAYS : ST_REFRACT_RAYS]++;
-    return v3_scale(distributed_trace(d, tr, r, depth, weight * factor, sm, st), factor);
+    return v3_scale(trace_ray(d, tr, r, depth, weight * factor, sm, from, st), factor);
 }
 
 static vec3 shade(const distributed *d, const tracer *tr, ray r, const hit *h, int depth, double weight,
-                  sampler *sm, stats *st)
+                  sampler *sm, const bounce *from, stats *st)
 {
     const scene *s = tr->ctx.s;
     const material *m = &s->materials[s->prims[h->prim].material];
-    if (m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0)
-        return m->emit; /* the ray has hit a light source */
+    if (m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0) {
+        /* The ray has hit a light source.  After a glossy bounce, the
+         * light samples there found this light too: its share. */
+        if (!from)
+            return m->emit;
+        double p_light = area_light_pdf(s, &d->lights, h->prim, from->p, tr->ctx.time, h->p);
+        return v3_scale(m->emit, from->pdf / (from->pdf + from->light_samples * p_light));
+    }
 
     /* Stage 05's recursion decides first whether a reflected ray goes: if
      * it does, it carries the area lights' highlight (arealight.h). */
@@ -73,31 +93,37 @@ static vec3 shade(const distributed *d, const tracer *tr, ray r, const hit *h, i
     bool tir = m->t > 0 && !refracts;
     double reflect_factor = m->ks + (tir ? m->t : 0);
     bool reflects = deeper && reflect_factor > 0 && weight * reflect_factor >= tr->min_weight;
+    vec3 mirror = optics_reflect(r.d, ns);
+    bool glossy = reflects && m->gloss > 0;
+    area_gloss gloss = {.axis = mirror, .g = m->gloss, .factor = reflect_factor};
+    int light_samples = depth == 1 ? d->light_samples : 1;
 
     /* Point lights as in stage 04, area lights by their samples. */
     vec3 color = shadow_shade(&tr->ctx, h, r, &tr->shadow, st);
     if (d->lights.n > 0)
-        color = v3_add(color, area_light_direct(&tr->ctx, &d->lights, h, r, &tr->shadow, sm,
-                                                depth == 1 ? d->light_samples : 1, !reflects, st));
+        color = v3_add(color, area_light_direct(&tr->ctx, &d->lights, h, r, &tr->shadow, sm, light_samples,
+                                                !reflects, glossy ? &gloss : NULL, st));
 
     /* Each ray perturbed by its lobe. */
     if (reflects) {
         vec3 dir;
-        double w = perturb(optics_reflect(r.d, ns), m->gloss, n, sm, &dir);
+        double pdf, w = perturb(mirror, m->gloss, n, sm, &dir, &pdf);
+        bounce here = {.p = h->p, .pdf = pdf, .light_samples = light_samples};
         if (w > 0)
-            color = v3_add(color, spawn(d, tr, true, h, n, dir, depth + 1, weight, reflect_factor * w, sm, st));
+            color = v3_add(color, spawn(d, tr, true, h, n, dir, depth + 1, weight, reflect_factor * w, sm,
+                                        glossy && d->lights.n > 0 ? &here : NULL, st));
     }
     if (refracts && weight * m->t >= tr->min_weight) {
         vec3 dir;
-        double w = perturb(t_dir, m->translucency, v3_neg(n), sm, &dir);
+        double pdf, w = perturb(t_dir, m->translucency, v3_neg(n), sm, &dir, &pdf);
         if (w > 0)
-            color = v3_add(color, spawn(d, tr, false, h, v3_neg(n), dir, depth + 1, weight, m->t * w, sm, st));
+            color = v3_add(color, spawn(d, tr, false, h, v3_neg(n), dir, depth + 1, weight, m->t * w, sm, NULL, st));
     }
     return color;
 }
 
-vec3 distributed_trace(const distributed *d, const tracer *tr, ray r, int depth, double weight, sampler *sm,
-                       stats *st)
+static vec3 trace_ray(const distributed *d, const tracer *tr, ray r, int depth, double weight, sampler *sm,
+                      const bounce *from, stats *st)
 {
     count_ray(st, depth);
     if (depth == 1)
@@ -107,7 +133,13 @@ vec3 distributed_trace(const distributed *d, const tracer *tr, ray r, int depth,
         return tr->ctx.s->background;
     if (depth == 1)
         st->c[ST_EYE_HITS]++;
-    return shade(d, tr, r, &h, depth, weight, sm, st);
+    return shade(d, tr, r, &h, depth, weight, sm, from, st);
+}
+
+vec3 distributed_trace(const distributed *d, const tracer *tr, ray r, int depth, double weight, sampler *sm,
+                       stats *st)
+{
+    return trace_ray(d, tr, r, depth, weight, sm, NULL, st);
 }
 
 vec3 distributed_sample(const void *ctx, int x, int y, int index, rng *r, stats *st)

@@ -47,12 +47,15 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
     if (n == 0)
         return 0;
     out->l = malloc(sizeof *out->l * (size_t)n);
-    if (!out->l) {
+    out->of_prim = malloc(sizeof *out->of_prim * (size_t)s->nprims);
+    if (!out->l || !out->of_prim) {
+        area_lights_free(out);
         snprintf(err, errlen, "%s: out of memory", s->path);
         return -1;
     }
     for (int i = 0; i < s->nprims; i++) {
         const primitive *p = &s->prims[i];
+        out->of_prim[i] = -1;
         if (!emits(s, p))
             continue;
         area_light l = {.prim = i};
@@ -80,6 +83,7 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
                 return -1;
             }
         }
+        out->of_prim[i] = out->n;
         out->l[out->n++] = l;
     }
     return 0;
@@ -88,7 +92,41 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
 void area_lights_free(area_lights *al)
 {
     free(al->l);
+    free(al->of_prim);
     *al = (area_lights){0};
+}
+
+/* The density per steradian, seen from a point `dist` away, of a point
+ * drawn uniformly over a polygon light of area `area`, where the direction
+ * back to the point makes cos_l with the light's normal; 0 when the point
+ * lies in the light's plane (it sees only its edge). */
+static double polygon_pdf(double area, double dist, double cos_l)
+{
+    double pdf = 0;
+    /* BEGIN SOLUTION 11.2: the density of this direction per steradian, from the density 1/A per unit area */
+    /* A patch dA of the light seen from p covers the solid angle
+     * dω = |cos θl| dA / dist², so a density 1/A over the area is
+     * dist² / (A |cos θl|) over the directions. */
+    if (cos_l > 0)
+        pdf = dist * dist / (area * cos_l);
+    /* END SOLUTION, stub: pdf = 1 / area; (void)dist; (void)cos_l; */
+    return pdf;
+}
+
+/* The density of the directions inside the cone toward a sphere, given
+ * 1 − cos θmax (one_minus). */
+static double cone_pdf(double one_minus) { return 1 / (2 * RT_PI * one_minus); }
+
+/* 1 − cos θmax of the cone from p toward a sphere, written without the
+ * cancellation of 1 − sqrt(1 − s²) for a small, far light: s² / (1 + cos
+ * θmax); 0 when p is inside it. */
+static double cone_one_minus(vec3 center, double radius, vec3 p)
+{
+    double d2 = v3_length2(v3_sub(center, p)), r2 = radius * radius;
+    if (!(d2 > r2))
+        return 0;
+    double sin2_max = r2 / d2;
+    return sin2_max / (1 + sqrt(1 - sin2_max));
 }
 
 /* Directions inside the cone toward a sphere seen from p, uniformly: the
@@ -98,13 +136,10 @@ static bool sample_sphere(vec3 center, double radius, vec3 p, double u, double v
 {
     vec3 to_c = v3_sub(center, p);
     double d2 = v3_length2(to_c), r2 = radius * radius;
-    if (!(d2 > r2))
+    double one_minus = cone_one_minus(center, radius, p);
+    if (!(one_minus > 0))
         return false; /* inside the light: it would need another method */
     double d = sqrt(d2);
-    /* 1 − cos θmax written without the cancellation of 1 − sqrt(1 − s²)
-     * for a small, far light: s² / (1 + cos θmax). */
-    double sin2_max = r2 / d2, cos_max = sqrt(1 - sin2_max);
-    double one_minus = sin2_max / (1 + cos_max);
     double one_minus_cos = u * one_minus;
     double cos_t = 1 - one_minus_cos;
     double sin_t = sqrt(fmax(0, one_minus_cos * (2 - one_minus_cos)));
@@ -120,7 +155,7 @@ static bool sample_sphere(vec3 center, double radius, vec3 p, double u, double v
     ls->dist = t;
     ls->x = v3_add(p, v3_scale(wi, t));
     ls->n = v3_scale(v3_sub(ls->x, center), 1 / radius);
-    ls->pdf = 1 / (2 * RT_PI * one_minus);
+    ls->pdf = cone_pdf(one_minus);
     return t > 0;
 }
 
@@ -155,16 +190,7 @@ static bool sample_polygon(const scene *s, const area_light *l, vec3 offset, vec
     ls->wi = v3_scale(to_x, 1 / dist);
     ls->dist = dist;
     ls->n = v3_dot(n, ls->wi) > 0 ? v3_neg(n) : n;
-    ls->pdf = 0;
-    /* BEGIN SOLUTION 11.2: the density of this direction per steradian, from the density 1/A per unit area */
-    /* A patch dA of the light seen from p covers the solid angle
-     * dω = |cos θl| dA / dist², so a density 1/A over the area is
-     * dist² / (A |cos θl|) over the directions. */
-    double cos_l = fabs(v3_dot(n, ls->wi));
-    if (!(cos_l > 0))
-        return false; /* p lies in the light's plane: it sees only its edge */
-    ls->pdf = dist * dist / (l->area * cos_l);
-    /* END SOLUTION, stub: ls->pdf = 1 / l->area; */
+    ls->pdf = polygon_pdf(l->area, dist, fabs(v3_dot(n, ls->wi)));
     return ls->pdf > 0 && isfinite(ls->pdf);
 }
 
@@ -176,6 +202,26 @@ bool area_light_sample(const scene *s, const area_light *l, vec3 p, double time,
     if (prim->kind == PRIM_SPHERE)
         return sample_sphere(v3_add(prim->u.sphere.center, offset), prim->u.sphere.radius, p, u, v, ls);
     return sample_polygon(s, l, offset, p, u, v, ls);
+}
+
+double area_light_pdf(const scene *s, const area_lights *al, int prim, vec3 p, double time, vec3 x)
+{
+    if (prim < 0 || prim >= s->nprims || !al->of_prim || al->of_prim[prim] < 0)
+        return 0;
+    const area_light *l = &al->l[al->of_prim[prim]];
+    const primitive *pr = &s->prims[prim];
+    if (pr->kind == PRIM_SPHERE) {
+        double one_minus = cone_one_minus(v3_add(pr->u.sphere.center, motion_offset(pr, time)), pr->u.sphere.radius, p);
+        return one_minus > 0 ? cone_pdf(one_minus) : 0;
+    }
+    vec3 to_x = v3_sub(x, p);
+    double dist = v3_length(to_x);
+    if (!(dist > 0))
+        return 0;
+    /* The polygon's normal is its first fan triangle's (a convex polygon's
+     * triangles all turn the same way). */
+    vec3 n = v3_normalize(fan_cross(s, pr, 1));
+    return polygon_pdf(l->area, dist, fabs(v3_dot(n, to_x)) / dist);
 }
 
 vec3 area_brdf(const material *m, vec3 n, vec3 wo, vec3 wi, bool specular)
@@ -191,7 +237,7 @@ vec3 area_brdf(const material *m, vec3 n, vec3 wo, vec3 wi, bool specular)
 }
 
 vec3 area_light_direct(const trace_ctx *c, const area_lights *al, const hit *h, ray r, const shadow_opts *o,
-                       sampler *sm, int n, bool specular, stats *st)
+                       sampler *sm, int n, bool specular, const area_gloss *gloss, stats *st)
 {
     const scene *s = c->s;
     const material *m = &s->materials[s->prims[h->prim].material];
@@ -209,7 +255,7 @@ vec3 area_light_direct(const trace_ctx *c, const area_lights *al, const hit *h, 
             if (!area_light_sample(s, &al->l[i], h->p, c->time, u, v, &ls))
                 continue;
             double cos_s = v3_dot(ns, ls.wi);
-            if (cos_s <= 0 || v3_dot(ng, ls.wi) <= 0)
+            if (v3_dot(ng, ls.wi) <= 0 || (cos_s <= 0 && !gloss))
                 continue; /* the light is behind the surface */
             /* The shadow ray ends just short of the light's surface, on
              * p's side of it, so that the light does not shadow itself. */
@@ -217,10 +263,21 @@ vec3 area_light_direct(const trace_ctx *c, const area_lights *al, const hit *h, 
             vec3 visible = shadow_transmittance(c, h->p, ng, end, o, st);
             if (visible.x == 0 && visible.y == 0 && visible.z == 0)
                 continue;
-            /* BEGIN SOLUTION 11.3: one sample's share: reflectance × radiance × cos θ over the density */
-            vec3 f = area_brdf(m, ns, wo, ls.wi, specular);
-            sum = v3_add(sum, v3_scale(v3_mul(v3_mul(f, Le), visible), cos_s / ls.pdf));
-            /* END SOLUTION, stub: sum = v3_add(sum, v3_mul(m->color, visible)); */
+            if (cos_s > 0) {
+                /* BEGIN SOLUTION 11.3: one sample's share: reflectance × radiance × cos θ over the density */
+                vec3 f = area_brdf(m, ns, wo, ls.wi, specular);
+                sum = v3_add(sum, v3_scale(v3_mul(v3_mul(f, Le), visible), cos_s / ls.pdf));
+                /* END SOLUTION, stub: sum = v3_add(sum, v3_mul(m->color, visible)); */
+            }
+            if (gloss) {
+                /* The glossy reflection's share of this light, found by the
+                 * light's sample: the reflected ray's weight lobe / pdf
+                 * times the lobe's density is the lobe, and the balance
+                 * heuristic gives this strategy n p_l / (n p_l + p_lobe). */
+                double lobe = gloss_lobe(gloss->axis, gloss->g, ls.wi);
+                double weight = n * ls.pdf / (n * ls.pdf + lobe);
+                sum = v3_add(sum, v3_scale(v3_mul(Le, visible), gloss->factor * lobe / ls.pdf * weight));
+            }
         }
         total = v3_add(total, v3_scale(sum, 1.0 / n));
     }

@@ -48,11 +48,16 @@
  *   area_brdf(m, n, wo, wi, specular)
  *        f(wi, wo) above, per steradian (white highlights); without
  *        `specular` its diffuse part alone
- *   area_light_direct(c, al, h, r, o, sm, n, specular, st)
+ *   area_light_pdf(s, al, prim, p, time, x)
+ *        the density per steradian with which area_light_sample, from p at
+ *        `time`, draws the direction toward the point x of primitive prim;
+ *        0 when prim is no light (or p is inside it)
+ *   area_light_direct(c, al, h, r, o, sm, n, specular, gloss, st)
  *        the estimate above at the hit h of ray r, over every light with n
  *        samples each, drawn from the sampler's next slots (one 2D slot a
  *        sample); shadow rays by stage 04 with options o.  Counts them.
- *        `specular`: with Phong's lobe (see below), else the diffuse part.
+ *        `specular`: with Phong's lobe (see below), else the diffuse part;
+ *        `gloss` (NULL: none): the glossy reflected ray's share, below.
  *
  * Ks has two jobs in NFF (stage 05): the highlight, Phong's lobe toward a
  * light, and the mirror, the share of the reflected ray.  A point light is
@@ -63,6 +68,21 @@
  * would reflect twice what falls on it.  So the lobe is used only where no
  * reflected ray is traced (below max_depth's last level, or under
  * min_weight), and the reflected ray carries the highlight everywhere else.
+ *
+ * A glossy reflected ray finds a small bright light only now and then, and
+ * then brings back a lot of it: a few bright pixels among dark ones
+ * (fireflies), which light samples would have found every time.  Light
+ * samples, in turn, are the worse strategy where the lobe is sharp and the
+ * light large.  Multiple importance sampling (Veach & Guibas, "Optimally
+ * Combining Sampling Techniques for Monte Carlo Rendering", 1995) uses
+ * both and weights each by how likely it was to find what it found: with n
+ * light samples of density p_l and one reflected ray of density p_lobe,
+ * the balance heuristic gives a light sample n p_l / (n p_l + p_lobe) of
+ * what it finds and the reflected ray p_lobe / (n p_l + p_lobe) (the
+ * tracer's part, through area_light_pdf).  The weights add up to 1 for
+ * every direction, so the sum is unbiased, and each strategy's weight is
+ * small where it is the noisy one.  So with `gloss` a light sample adds,
+ * besides the diffuse part, factor × lobe(wi) Le V / p_l × its weight.
  */
 #ifndef RT_AREALIGHT_H
 #define RT_AREALIGHT_H
@@ -85,7 +105,16 @@ typedef struct {
 typedef struct {
     area_light *l;
     int n;
+    int *of_prim; /* of_prim[i]: the light of primitive i, or -1 */
 } area_lights;
+
+/* A glossy reflected ray leaving the point being lit, which sees the area
+ * lights too: the light samples and it share the lights' highlight (below). */
+typedef struct {
+    vec3 axis;     /* the mirror direction the lobe is about */
+    double g;      /* the lobe's exponent, > 0 */
+    double factor; /* what the reflected ray brings back is scaled by (Ks; + T at total internal reflection) */
+} area_gloss;
 
 typedef struct {
     vec3 x;      /* the point on the light */
@@ -100,7 +129,8 @@ void area_lights_free(area_lights *al);
 bool area_light_sample(const scene *s, const area_light *l, vec3 p, double time, double u, double v,
                        light_sample *ls);
 vec3 area_brdf(const material *m, vec3 n, vec3 wo, vec3 wi, bool specular);
+double area_light_pdf(const scene *s, const area_lights *al, int prim, vec3 p, double time, vec3 x);
 vec3 area_light_direct(const trace_ctx *c, const area_lights *al, const hit *h, ray r, const shadow_opts *o,
-                       sampler *sm, int n, bool specular, stats *st);
+                       sampler *sm, int n, bool specular, const area_gloss *gloss, stats *st);
 
 #endif

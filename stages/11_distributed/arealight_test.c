@@ -121,7 +121,7 @@ static estimate direct_light(int n, double time)
         rng g = rng_for_sample(SEED, 0, 0, i);
         sampler sm;
         sampler_start(&sm, SAMPLER_RANDOM, n, SEED, 0, 0, i, &g);
-        vec3 v = area_light_direct(&c, &al, &h, r, &OPAQUE, &sm, 1, true, &st);
+        vec3 v = area_light_direct(&c, &al, &h, r, &OPAQUE, &sm, 1, true, NULL, &st);
         cr_assert(isfinite(v.x) && isfinite(v.y) && isfinite(v.z) && v.x >= 0, "sample %d: (%g, %g, %g)", i, v.x,
                   v.y, v.z);
         e.sum = v3_add(e.sum, v);

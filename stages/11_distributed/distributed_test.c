@@ -17,6 +17,7 @@
 #include "07_surfaces/surfaces.h"
 #include "09_bvh/bvh.h"
 #include "11_distributed/distributed.h"
+#include "11_distributed/gloss.h"
 #include "11_distributed/motion.h"
 #include "testing.h"
 
@@ -297,3 +298,62 @@ Test(distributed, moving_blocker_shadows_the_point_for_its_share_of_the_shutter)
     cr_log_info("distributed: moving blocker: lit %.5f ± %.2g of the shutter (expected %.5f)", lit, se, want);
     cr_assert(fabs(lit - want) < 3 * se, "lit %.5f of the shutter, expected %.5f ± 3 × %.2g", lit, want, se);
 }
+
+/* ---------------------------------------------------------------- glossy highlights of area lights */
+
+/* A glossy mirror (Ks 1, Kd 0, gloss g) seen straight down, under a sphere
+ * light of radiance L straight above: its reflection of the light is
+ * L ∫ lobe over the light's cone, and the lobe (g + 1)/(2π) cos^g α over a
+ * cap of half-angle θ integrates to 1 − cos^(g+1) θ.  The light samples and
+ * the reflected ray share it by multiple importance sampling
+ * (arealight.h): their weights must add up to 1 in every direction, or the
+ * estimate is off (a weight dropped from either side loses up to the whole
+ * highlight, a weight of 1 on both counts it twice). */
+static void glossy_highlight(double g, double radius, int light_samples)
+{
+    s.background = v3(0, 0, 0);
+    int mirror = add_material((material){.color = {1, 1, 1}, .ks = 1, .shine = 10, .gloss = g, .ior = 1});
+    int light = add_material((material){.color = {1, 1, 1}, .emit = {4, 4, 4}, .ior = 1});
+    add_square(0, 50, mirror);
+    double height = 5;
+    add_sphere(v3(0, 0, height), radius, light);
+    prepare(v3(0, -1, 2), v3(0, 0, 0), v3(0, 0, 1), 40, 8, 0, 1 << 14);
+    d.light_samples = light_samples;
+    ray down = {v3(0.3, 0.2, 1), v3(0, 0, -1), 0};
+    /* from the hit point (0.3, 0.2, 0) the light's centre is nearly straight up */
+    vec3 p = v3(0.3, 0.2, 0), c = v3(0, 0, height);
+    double dist = v3_length(v3_sub(c, p));
+    /* Exact: ∫ over the cone toward the sphere of the lobe about +z,
+     * by quadrature over the cone (in its own frame). */
+    double cos_max = sqrt(1 - radius * radius / (dist * dist));
+    vec3 axis = v3_scale(v3_sub(c, p), 1 / dist), b1, b2;
+    gloss_frame(axis, &b1, &b2);
+    double exact = 0;
+    int nt = 2000, np = 256;
+    for (int i = 0; i < nt; i++) {
+        double ct = 1 - (1 - cos_max) * (i + 0.5) / nt, stt = sqrt(1 - ct * ct);
+        for (int j = 0; j < np; j++) {
+            double phi = 2 * RT_PI * (j + 0.5) / np;
+            vec3 w = v3_add(v3_scale(axis, ct), v3_add(v3_scale(b1, stt * cos(phi)), v3_scale(b2, stt * sin(phi))));
+            exact += gloss_lobe(v3(0, 0, 1), g, w);
+        }
+    }
+    exact *= 4 * (2 * RT_PI * (1 - cos_max)) / (nt * np); /* L = 4 */
+    int n = 1 << 14;
+    double sum = 0, sum2 = 0;
+    for (int k = 0; k < n; k++) {
+        double v = trace_sample(down, k).y;
+        sum += v;
+        sum2 += v * v;
+    }
+    double mean = sum / n, se = sqrt((sum2 / n - mean * mean) / (n - 1));
+    cr_log_info("gloss %g, light radius %g, %d light samples: %.5f +- %.5f, exact %.5f", g, radius, light_samples,
+                mean, se, exact);
+    cr_assert(se < 0.01 * exact, "too noisy to tell: se %g of %g", se, exact);
+    cr_assert(fabs(mean - exact) < 3 * se + 1e-9, "gloss %g, radius %g: %g, exact %g (se %g)", g, radius, mean,
+              exact, se);
+}
+
+Test(distributed, a_glossy_mirror_reflects_a_small_light_by_its_lobe) { glossy_highlight(50, 0.3, 1); }
+Test(distributed, a_rough_mirror_reflects_a_large_light_by_its_lobe) { glossy_highlight(2, 2, 1); }
+Test(distributed, a_sharp_mirror_reflects_a_large_light_by_its_lobe) { glossy_highlight(2000, 2, 4); }

@@ -35,4 +35,13 @@ for st in $graded_stages; do
     par_check "grade $n: the solution passes" solution_passes "$n" "$st"
     par_check "grade $n: the untouched exercise builds, renders, fails and scores 0" untouched_fails "$n" "$st"
 done
+# A noisy stage's solution passes at seeds other than its files' hash: 5 of
+# them here (all 50 of tools/grade-seeds: tests/grade.txt has the numbers)
+seeds_pass() { # NN
+    GRADE_SEEDS_JOBS=1 GRADE_SEEDS_OUT="$out/grade-seeds/$1" BUILD="$build" tools/grade-seeds "$1" 5 >"$out/grade-seeds-$1.txt" 2>&1 ||
+        { cat "$out/grade-seeds-$1.txt"; return 1; }
+}
+for st in $(awk -F';' '$8 == "noisy" {print $1}' tests/grade.txt | sort -u); do
+    par_check "grade ${st%%_*}: the solution passes every noisy scene at seeds 1-5 (tools/grade-seeds)" seeds_pass "${st%%_*}"
+done
 par_wait

@@ -112,3 +112,31 @@ grade_all_fails_when_it_cannot_grade() {
     [ $? = 1 ] && grep -q '^"ann",01,0,,"not graded (grader exit 2): cannot grade' "$build/grade-all/scores.csv"
 }
 check "grade-all: exits 1 and says why when the grader could not grade a submission" grade_all_fails_when_it_cannot_grade
+feedback_for_a_failed_noisy_scene() {
+    # stage 11's gloss lobe not normalised (tests/bugs.txt): the statistical test's report names
+    # how many channels fail and where, which way the worst pixel is off, that noise alone fails
+    # nothing, the seed and how to grade at it again, the files, and the commands
+    local dir="$out/lobe" g="$out/grade/lobe" expr seed
+    expr=$(grep '^11;gloss.c;render;the gloss lobe not normalised' tests/bugs.txt | cut -d';' -f5-)
+    [ -n "$expr" ] || { echo "  tests/bugs.txt has no stage-11 bug 'the gloss lobe not normalised'"; return 1; }
+    solution_copy 11 "$dir" && sed "$expr" stages/11_distributed/gloss.c >"$dir/gloss.c" || return 1
+    BUILD="$build" GRADE_SKIP_UNIT=1 GRADE_OUT="$g" tools/grade 11 "$dir" >"$out/lobe.txt" 2>&1
+    [ $? = 1 ] || { echo "  exit status not 1"; return 1; }
+    seed=$(sed -n 's/^  note: the noisy scenes are rendered at seed \([0-9]*\) (a hash of your files; GRADE_SEED=\1 repeats this grade.*/\1/p' "$out/lobe.txt")
+    [ -n "$seed" ] || { echo "  no seed note:"; head -n 4 "$out/lobe.txt"; return 1; }
+    grep -q '^11_gloss: [0-9.]*% of the channels are off by more than the noise of 64 samples a pixel explains, over [a-z ]*picture ([0-9]* of 6912 channels, pixels x red, green, blue; at most 0.25% may be)$' "$out/lobe.txt" &&
+        grep -q "^  scene: scenes/grade/11_gloss.nff --spp 64 --seed $seed (64 samples a pixel at seed $seed; the reference: 16384 samples)$" "$out/lobe.txt" &&
+        grep -q '^  worst pixel ([0-9]*,[0-9]*) from the top left, [a-z]*: yours is darker than the reference by [0-9.]* standard errors of the noise$' "$out/lobe.txt" &&
+        grep -q '^  a noisy image passes when it is right on average: noise alone does not fail it' "$out/lobe.txt" &&
+        grep -q "^  see $g/11_gloss.png (yours) against $g/11_gloss-ref.png and $g/11_gloss-heat.png" "$out/lobe.txt" &&
+        grep -q "^  run it again: $g/bin/11_distributed --spp 64 --seed $seed --variance mine.var.pfm -o mine.pfm scenes/grade/11_gloss.nff" "$out/lobe.txt" &&
+        grep -q "^  test it: $build/bin/imgztest mine.pfm tests/ref/grade/11_gloss.pfm tests/ref/grade/11_gloss.var.pfm --n 64 --ref-n 16384 --of-mean --zmap z.png$" "$out/lobe.txt" &&
+        [ -s "$g/11_gloss.png" ] && [ -s "$g/11_gloss-heat.png" ] && [ -s "$g/11_gloss-ref.png" ] ||
+        { echo "  the report lacks a line it should have:"; sed -n '/^What went wrong/,$p' "$out/lobe.txt" | head -n 12; return 1; }
+    # the same files, the same seed; GRADE_SEED chooses another, and is checked
+    BUILD="$build" GRADE_SKIP_UNIT=1 GRADE_SEED=7 GRADE_OUT="$g-7" tools/grade 11 "$dir" >"$out/lobe-7.txt" 2>&1
+    [ $? = 1 ] && grep -q '^  scene: scenes/grade/11_gloss.nff --spp 64 --seed 7 ' "$out/lobe-7.txt" || { echo "  GRADE_SEED=7 not used"; return 1; }
+    BUILD="$build" GRADE_SEED=0 tools/grade 11 "$dir" >/dev/null 2>&1
+    [ $? = 2 ] || { echo "  GRADE_SEED=0 (the references' seed) is not refused"; return 1; }
+}
+check "grade: a failed noisy scene's report (channels, worst pixel, the seed, files, commands)" feedback_for_a_failed_noisy_scene

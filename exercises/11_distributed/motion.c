@@ -13,6 +13,14 @@
 
 #include <stdlib.h>
 
+vec3 motion_offset(const primitive *p, double time)
+{
+    vec3 offset = v3(0, 0, 0);
+    /* TODO 11.6: where the primitive is at `time`, relative to where the file put it */
+    (void)p; (void)time;
+    return offset;
+}
+
 aabb motion_bounds(vec3 motion, aabb b)
 {
     /* A box translated along a straight line is, at every moment, inside
@@ -33,8 +41,17 @@ static bool moving_test(const void *ctx, int item, ray r, double t_min, double t
     const primitive *p = prim_of(m, item);
     if (!motion_is_moving(p))
         return in->test(in->ctx, item, r, t_min, t_max, ah, st);
-    /* TODO 11.6: test the primitive where it is at the ray's time: move the ray back instead */
-    return in->test(in->ctx, item, r, t_min, t_max, ah, st);
+    /* Moving the ray by -offset keeps its direction and its t's, so the hit
+     * found is at the same t; only the point moves back by +offset.  A hit
+     * whose details wait for `describe` is moved there. */
+    vec3 offset = motion_offset(p, r.time);
+    ray still = r;
+    still.o = v3_sub(r.o, offset);
+    if (!in->test(in->ctx, item, still, t_min, t_max, ah, st))
+        return false;
+    if (!ah->pending)
+        ah->h.p = v3_add(ah->h.p, offset);
+    return true;
 }
 
 static void moving_describe(const void *ctx, ray r, accel_hit *ah)

@@ -13,6 +13,17 @@
 
 #include <stdlib.h>
 
+vec3 motion_offset(const primitive *p, double time)
+{
+    vec3 offset = v3(0, 0, 0);
+    /* BEGIN SOLUTION 11.6: where the primitive is at `time`, relative to where the file put it */
+    /* It moves in a straight line at constant speed: by all of `motion`
+     * over the shutter [0, 1), so by time × motion at `time`. */
+    offset = v3_scale(p->motion, time);
+    /* END SOLUTION, stub: (void)p; (void)time; */
+    return offset;
+}
+
 aabb motion_bounds(vec3 motion, aabb b)
 {
     /* A box translated along a straight line is, at every moment, inside
@@ -33,7 +44,6 @@ static bool moving_test(const void *ctx, int item, ray r, double t_min, double t
     const primitive *p = prim_of(m, item);
     if (!motion_is_moving(p))
         return in->test(in->ctx, item, r, t_min, t_max, ah, st);
-    /* BEGIN SOLUTION 11.6: test the primitive where it is at the ray's time: move the ray back instead */
     /* Moving the ray by -offset keeps its direction and its t's, so the hit
      * found is at the same t; only the point moves back by +offset.  A hit
      * whose details wait for `describe` is moved there. */
@@ -45,7 +55,6 @@ static bool moving_test(const void *ctx, int item, ray r, double t_min, double t
     if (!ah->pending)
         ah->h.p = v3_add(ah->h.p, offset);
     return true;
-    /* END SOLUTION, stub: return in->test(in->ctx, item, r, t_min, t_max, ah, st); */
 }
 
 static void moving_describe(const void *ctx, ray r, accel_hit *ah)

@@ -14,7 +14,9 @@
  * own intersection code changing.
  *
  *   motion_offset(p, time)      time × p->motion: where p is, relative to
- *                               its file position, at `time`
+ *                               its file position, at `time` (every moving
+ *                               thing asks it: the items below, stage 11's
+ *                               moving lights)
  *   motion_is_moving(p)         p->motion is not zero
  *   motion_bounds(motion, b)    widens the box b of a primitive at time 0 to
  *                               the box it sweeps over the shutter [0, 1]:
@@ -39,7 +41,7 @@
 #include "accel.h"
 #include "scene.h"
 
-static inline vec3 motion_offset(const primitive *p, double time) { return v3_scale(p->motion, time); }
+vec3 motion_offset(const primitive *p, double time);
 static inline bool motion_is_moving(const primitive *p)
 {
     return p->motion.x != 0 || p->motion.y != 0 || p->motion.z != 0;

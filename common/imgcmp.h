@@ -75,8 +75,17 @@
  * clamped to 1e-4, alpha is shared among channels rather than pixels, and
  * the p-value keeps its digits below 1e-7.
  *
- * Which variant.  Use (a): render with want_variance at 64 spp or more.
- * It passes a correct estimator whose variance differs from the
+ * Which variant.  (a) where a render's own variance is a fair estimate of
+ * it: 64 spp or more of noise without rare events.  A real renderer's
+ * pixels often are not like that: measured on stage 11's grading scenes
+ * at 64 spp, (a) failed a correct render of four of the six at every one
+ * of 50 seeds, because a pixel whose 64 samples all miss a rare
+ * contribution (the faint tail of a blur, a small light seen in a lobe)
+ * shows a variance near 0, and its honest small difference then counts as
+ * many standard errors; (b) passed all 300.  So the grader of a noisy stage
+ * uses (b) (tools/grade: a submission runs the reference's estimator), and
+ * (a) is for comparing two estimators whose variances differ.
+ *   (a) passes a correct estimator whose variance differs from the
  * reference's (another unbiased sampling strategy), where (b) fails one
  * whose variance is some 3 x the reference's (at a variance ratio r its z
  * spreads by sqrt r: r = 2 fails 0.05 % of the channels, r = 3 0.44 %).

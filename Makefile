@@ -4,6 +4,7 @@
 #   make demo       install what is missing, build, render the gallery (build/gallery/)
 #   make test       build and run every test; ends with "N passed, N failed, N skipped"
 #   make refs       remake the reference images in tests/ref/
+#   make charts     stage 11's error against time and samples per sampler (build/charts/, docs/)
 #   make fuzz       run the NFF reader under libFuzzer (clang) for FUZZ_SECONDS
 #   make clean
 #

@@ -381,27 +381,3 @@ Test(arealight, ball_between_point_and_light_casts_the_penumbra_the_cone_says)
     cr_log_info("arealight: umbra: %g", e.mean);
     cr_assert(e.sum.x == 0 && e.sum.y == 0 && e.sum.z == 0, "light got through a full shadow: %g", e.mean);
 }
-
-/* ---------------------------------------------------------------- moving lights */
-
-Test(arealight, moving_light_is_sampled_where_it_is_at_the_time)
-{
-    /* Centre (−3, 0, 4) at time 0, moving by (6, 0, 0): at time 0.5 it is at
-     * (0, 0, 4), where a still light gives the same estimate, sample for
-     * sample; at time 0 it is elsewhere and gives less. */
-    const int n = 4000;
-    int light = add_sphere(v3(-3, 0, 4), 1, add_emitter(v3(1, 1, 1)));
-    s.prims[light].motion = v3(6, 0, 0);
-    find_lights();
-    estimate moving = direct_light(n, 0.5), early = direct_light(n, 0);
-    s.prims[light].motion = v3(0, 0, 0);
-    s.prims[light].u.sphere.center = v3(0, 0, 4);
-    estimate still = direct_light(n, 0.5);
-    cr_log_info("arealight: moving light at time 0.5: %.6f, still light there %.6f, at time 0 %.6f", moving.mean,
-                still.mean, early.mean);
-    cr_assert(fabs(moving.sum.x - still.sum.x) <= 1e-12 * still.sum.x, "moving %.17g, still %.17g", moving.sum.x,
-              still.sum.x);
-    /* at time 0: cos φ = 4/5 of the light straight above, within noise */
-    cr_assert(early.mean < 0.9 * still.mean, "the light did not move: %g at time 0, %g at 0.5", early.mean,
-              still.mean);
-}

@@ -18,6 +18,7 @@
 #include "09_bvh/bvh.h"
 #include "10_kdtree/kdtree.h"
 #include "10_kdtree/octree.h"
+#include "11_distributed/arealight.h"
 #include "11_distributed/motion.h"
 #include "rng.h"
 #include "testing.h"
@@ -364,5 +365,44 @@ Test(motion, a_ball_moving_across_a_pixel_covers_it_for_the_analytic_fraction_of
               want, se);
     for (int k = 0; k < NMETHODS; k++)
         world_free(&w[k]);
+    scene_free(&s);
+}
+
+/* ---------------------------------------------------------------- moving lights */
+
+/* A moving sphere light is sampled where motion_offset puts it at the
+ * sample's time: at time 0.5 a light leaving (−3, 0, 4) by (6, 0, 0) draws
+ * the very points, directions and densities of a still light at (0, 0, 4),
+ * sample for sample; at time 0 it is elsewhere. */
+Test(motion, moving_light_is_sampled_where_it_is_at_the_time)
+{
+    scene s;
+    scene_init(&s);
+    material glow = {.color = {1, 1, 1}, .emit = {1, 1, 1}, .ior = 1};
+    int m = scene_add_material(&s, glow);
+    cr_assert_geq(m, 0);
+    int moving = add_sphere(&s, v3(-3, 0, 4), 1, v3(6, 0, 0));
+    int still = add_sphere(&s, v3(0, 0, 4), 1, v3(0, 0, 0));
+    s.prims[moving].material = s.prims[still].material = m;
+    area_lights al;
+    char err[256] = "";
+    cr_assert_eq(area_lights_find(&s, &al, err, sizeof err), 0, "%s", err);
+    cr_assert_eq(al.n, 2);
+    rng r = rng_for_sample(SEED, 0, 0, 0);
+    vec3 p = v3(0.2, -0.1, 0);
+    int differ = 0;
+    for (int k = 0; k < 1000; k++) {
+        double u = rng_uniform(&r), v = rng_uniform(&r);
+        light_sample a, b, c;
+        cr_assert(area_light_sample(&s, &al.l[0], p, 0.5, u, v, &a));
+        cr_assert(area_light_sample(&s, &al.l[1], p, 0.5, u, v, &b));
+        cr_assert(v3_length(v3_sub(a.x, b.x)) <= EPS * 10 && fabs(a.pdf - b.pdf) <= EPS * b.pdf,
+                  "sample %d at time 0.5: (%g, %g, %g), the still light's (%g, %g, %g)", k, a.x.x, a.x.y, a.x.z,
+                  b.x.x, b.x.y, b.x.z);
+        cr_assert(area_light_sample(&s, &al.l[0], p, 0, u, v, &c));
+        differ += v3_length(v3_sub(c.x, b.x)) > 1;
+    }
+    cr_assert_eq(differ, 1000, "at time 0 the light should stand 3 to the left: %d of 1000 samples moved", differ);
+    area_lights_free(&al);
     scene_free(&s);
 }

@@ -60,8 +60,10 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
             continue;
         area_light l = {.prim = i};
         if (p->kind != PRIM_SPHERE) {
-            /* A fan covers a convex polygon exactly once: every triangle
-             * turns the same way as the first that has an area. */
+            /* A fan covers a convex polygon exactly once, and any polygon
+             * whose every point its first vertex sees (star-shaped about
+             * it): then every triangle turns the same way as the first
+             * that has an area. */
             vec3 normal = v3(0, 0, 0);
             for (int k = 1; k + 1 < p->u.poly.count; k++) {
                 vec3 c = fan_cross(s, p, k);
@@ -69,8 +71,8 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
                     normal = c;
                 if (v3_dot(c, normal) < 0) {
                     snprintf(err, errlen,
-                             "%s:%d: an emitting polygon must be convex (it is sampled as a fan of triangles "
-                             "from its first vertex, and this one folds over)",
+                             "%s:%d: an emitting polygon must be convex, or at least seen whole from its first "
+                             "vertex (it is sampled as a fan of triangles from there): this one folds over",
                              s->path, p->line);
                     area_lights_free(out);
                     return -1;

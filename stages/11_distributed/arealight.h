@@ -30,14 +30,15 @@
  *     of directions it subtends, sin θmax = r / d (pbrt-v4's sphere
  *     sampling), pdf = 1 / (2π (1 − cos θmax)): every direction hits it;
  *   - a polygon (a triangle fan from its first vertex: the light must be
- *     convex) of area A: a point x uniform over its area, pdf 1 / A per unit
- *     area, which per steradian at p is |p − x|² / (A |cos θl|), θl the
- *     angle at the light between its normal and the direction back to p.
+ *     convex, or at least seen whole from that vertex) of area A: a point x
+ *     uniform over its area, pdf 1 / A per unit area, which per steradian
+ *     at p is |p − x|² / (A |cos θl|), θl the angle at the light between
+ *     its normal and the direction back to p.
  *
  *   area_lights_find(s, out, err, errlen)
  *        every emitting primitive of s: 0; -1 with "path:line: why" in err
- *        for a polygon light that is not convex or has no area, or when out
- *        of memory
+ *        for a polygon light whose fan folds over (not seen whole from its
+ *        first vertex) or that has no area, or when out of memory
  *   area_lights_free(al)
  *   area_light_sample(s, l, p, time, u, v, &ls)
  *        one light point x for (u, v) in [0, 1)², seen from p at `time`

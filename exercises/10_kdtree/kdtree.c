@@ -213,7 +213,8 @@ static void make_leaf(builder *b, int node, const int *idx, int n, aabb box, int
         b->refs = refs;
         b->cap_refs = (int)cap;
     }
-    memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
+    if (n > 0) /* an empty leaf may have no list at all: memcpy wants a pointer even for 0 bytes */
+        memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
     b->nodes[node] = (kd_node){.u.first = (uint32_t)b->nrefs, .bits = 3u | (uint32_t)n << 2};
     b->nrefs += n;
     accel_info_add_leaf(b->info, n, depth);

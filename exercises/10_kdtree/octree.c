@@ -105,7 +105,8 @@ static void make_leaf(builder *b, int node, const int *idx, int n, int depth)
         b->failed = true;
         return;
     }
-    memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
+    if (n > 0) /* an empty leaf before any reference: no array yet, and memcpy wants one even for 0 bytes */
+        memcpy(b->refs + b->nrefs, idx, sizeof *idx * (size_t)n);
     b->nodes[node] = (oct_node){(uint32_t)b->nrefs, (uint32_t)n};
     b->nrefs += n;
     accel_info_add_leaf(b->info, n, depth);

@@ -4,7 +4,9 @@
 # 10), small: a memory error or undefined behaviour anywhere in the lessons
 # those stages link (01-11) stops the program with its report.
 san_flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
-if printf 'int main(void){return 0;}\n' | cc $san_flags -x c - -o "$out/san-probe" 2>/dev/null; then
+# (the probe must also run: LeakSanitizer cannot work under ptrace or in some containers)
+if printf '#include <stdlib.h>\nint main(void){free(malloc(8));return 0;}\n' | cc $san_flags -x c - -o "$out/san-probe" 2>/dev/null &&
+    ASAN_OPTIONS=detect_leaks=1 "$out/san-probe" >/dev/null 2>&1; then
     san_builds() {
         make -s --no-print-directory -j"${TEST_JOBS:-2}" BUILD="$build/san" EXTRA_WARN="$san_flags" \
             "$build/san/bin/10_kdtree" "$build/san/bin/11_distributed" >"$out/san-build.log" 2>&1 ||
@@ -28,5 +30,5 @@ if printf 'int main(void){return 0;}\n' | cc $san_flags -x c - -o "$out/san-prob
         check "no sanitizer report: $sc through every structure" san_clean "$sc"
     done
 else
-    skip "the sanitizer builds (the compiler cannot link -fsanitize=address,undefined)"
+    skip "the sanitizer builds (the compiler cannot link or run -fsanitize=address,undefined here)"
 fi

@@ -35,11 +35,11 @@ uint32_t rng_u32(rng *r)
  * double holds every value exactly. */
 double rng_uniform(rng *r)
 {
-    return rng_u32(r) * 0x1p-32;
+    return rng_unit(rng_u32(r));
 }
 
 /* splitmix64: a golden-ratio increment, then xor-shift-multiply twice. */
-static uint64_t mix64(uint64_t z)
+uint64_t rng_mix64(uint64_t z)
 {
     z += 0x9e3779b97f4a7c15ULL;
     z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -50,11 +50,16 @@ static uint64_t mix64(uint64_t z)
 /* Chained, so each input passes through a full mix before the next joins:
  * (x, y) and (y, x), or sample s of one pixel and s + 1 of another, do not
  * collide the way a plain sum or xor would. */
-rng rng_for_sample(uint64_t seed, int x, int y, int sample)
+uint64_t rng_hash_pixel(uint64_t seed, int x, int y, uint32_t k)
 {
     uint64_t pixel = (uint64_t)(uint32_t)x << 32 | (uint32_t)y;
-    uint64_t h = mix64(mix64(mix64(seed) ^ pixel) ^ (uint32_t)sample);
+    return rng_mix64(rng_mix64(rng_mix64(seed) ^ pixel) ^ k);
+}
+
+rng rng_for_sample(uint64_t seed, int x, int y, int sample)
+{
+    uint64_t h = rng_hash_pixel(seed, x, y, (uint32_t)sample);
     rng r;
-    rng_seed(&r, h, mix64(h));
+    rng_seed(&r, h, rng_mix64(h));
     return r;
 }

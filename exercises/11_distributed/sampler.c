@@ -18,7 +18,7 @@
  *            Owen, Randomly Permuted (t,m,s)-Nets and (t,s)-Sequences, 1995;
  *            Burley, Practical Hash-based Owen Scrambling, JCGT 9(4), 2020;
  *            Pharr, Jakob & Humphreys, pbrt-v4, chapter 8 (padded samplers)
- * Builds on: common/rng.h (rng_for_sample, rng_uniform)
+ * Builds on: common/rng.h (rng_for_sample, rng_uniform, rng_hash_pixel, rng_mix64)
  * New:       sampler_start(), sampler_1d(), sampler_2d(), sampler_names
  *
  * Every number here is a hash of (seed, pixel, slot) and of the sample's
@@ -37,29 +37,12 @@ const char *const sampler_names[] = {"random", "stratified", "sobol", NULL};
 
 /* ---------------------------------------------------------------- hashing */
 
-/* splitmix64's finaliser (as in common/rng.c): every input bit reaches every
- * output bit, so neighbouring pixels, slots and seeds give unrelated hashes. */
-static uint64_t mix64(uint64_t z)
-{
-    z += 0x9e3779b97f4a7c15ULL;
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-}
-
 /* One hash per (seed, pixel, slot): it picks the slot's shuffle and
  * scrambles.  The salt keeps it apart from rng_for_sample's chain, which
  * hashes a sample number where this hashes a slot. */
 static uint64_t slot_hash(const sampler *sm, int slot)
 {
-    uint64_t pixel = (uint64_t)(uint32_t)sm->x << 32 | (uint32_t)sm->y;
-    return mix64(mix64(mix64(sm->seed ^ 0x5a3c9e1d2b4f6a87ULL) ^ pixel) ^ (uint32_t)slot);
-}
-
-/* 32 bits as a number in [0, 1): the largest is 1 - 2^-32, never 1. */
-static double unit(uint32_t bits)
-{
-    return bits * 0x1p-32;
+    return rng_hash_pixel(sm->seed ^ 0x5a3c9e1d2b4f6a87ULL, sm->x, sm->y, (uint32_t)slot);
 }
 
 /* ---------------------------------------------------------------- random */
@@ -131,9 +114,9 @@ static int grid_columns(int n)
  * inside.  Both come from `h`, the slot's hash. */
 static void jittered_stratum(const sampler *sm, uint64_t h, int nx, int ny, double *u, double *v)
 {
-    uint64_t jitter = mix64(h + (uint64_t)sm->index); /* this sample's own bits in this slot */
+    uint64_t jitter = rng_mix64(h + (uint64_t)sm->index); /* this sample's own bits in this slot */
     /* TODO 11.7: stratification: the stratum of this sample, jittered inside it */
-    *u = unit((uint32_t)jitter); *v = unit((uint32_t)(jitter >> 32));
+    *u = rng_unit((uint32_t)jitter); *v = rng_unit((uint32_t)(jitter >> 32));
 }
 
 static void stratified_2d(const sampler *sm, uint64_t h, double *u, double *v)
@@ -218,7 +201,7 @@ static void sobol_slot(const sampler *sm, uint64_t h, uint32_t *a, uint32_t *b)
     uint32_t i = owen_scramble((uint32_t)sm->index, (uint32_t)h);
     *a = owen_scramble(sobol_dim0(i), (uint32_t)(h >> 32));
     if (b)
-        *b = owen_scramble(sobol_dim1(i), (uint32_t)mix64(h));
+        *b = owen_scramble(sobol_dim1(i), (uint32_t)rng_mix64(h));
 }
 
 /* ---------------------------------------------------------------- the interface */
@@ -242,7 +225,7 @@ double sampler_1d(sampler *sm)
     case SAMPLER_SOBOL: {
         uint32_t a;
         sobol_slot(sm, slot_hash(sm, slot), &a, NULL);
-        return unit(a);
+        return rng_unit(a);
     }
     case SAMPLER_RANDOM:
     default:
@@ -260,8 +243,8 @@ void sampler_2d(sampler *sm, double *u, double *v)
     case SAMPLER_SOBOL: {
         uint32_t a, b;
         sobol_slot(sm, slot_hash(sm, slot), &a, &b);
-        *u = unit(a);
-        *v = unit(b);
+        *u = rng_unit(a);
+        *v = rng_unit(b);
         return;
     }
     case SAMPLER_RANDOM:

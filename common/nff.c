@@ -1070,7 +1070,7 @@ static bool parse_emit(parser *P, token kw)
     if (!m)
         return false;
     m->emit = e;
-    P->emit_line = e.x > 0 || e.y > 0 || e.z > 0 ? kw.line : 0;
+    P->emit_line = material_emits(m) ? kw.line : 0;
     return true;
 }
 

@@ -97,6 +97,9 @@ typedef struct {
     double gloss, translucency; /* >= 0; 0: perfect */
 } material;
 
+/* Whether a material's surfaces are area lights (stage 11). */
+static inline bool material_emits(const material *m) { return m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0; }
+
 /* NFF `l`: a positional light, optionally coloured. */
 typedef struct {
     vec3 pos;

@@ -4,6 +4,7 @@
  * work was split among threads.  A lesson increments them through the
  * `stats *` it is handed (never a global), e.g. `st->c[ST_EYE_RAYS]++`.
  *
+ *   stats_count_ray(st, depth)    one ray of a ray tree, at its depth
  *   stats_merge(into, from)       adds every counter
  *   stats_write_json(st, path, info, err, errlen)
  *        writes the counters and the run's facts (`info`) as one JSON object
@@ -39,6 +40,13 @@ typedef struct {
      * ones; filled by the stages that keep it (06_ray_tree) */
     uint64_t tree_sizes[STATS_TREE_BINS + 1];
 } stats;
+
+/* One ray of a ray tree, counted at its depth (the eye ray is 1; deeper
+ * than STATS_MAX_DEPTH counts in the last bin). */
+static inline void stats_count_ray(stats *st, int depth)
+{
+    st->rays_by_depth[depth < STATS_MAX_DEPTH ? depth : STATS_MAX_DEPTH]++;
+}
 
 typedef struct {
     const char *program, *scene;

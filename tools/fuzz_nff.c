@@ -140,7 +140,7 @@ static void check_stage11(const scene *s)
     for (int i = 0; i < s->nprims; i++) {
         const primitive *p = &s->prims[i];
         const material *m = &s->materials[p->material];
-        bool emits = m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0;
+        bool emits = material_emits(m);
         CHECK(!emits || ((emitters & PRIM_BIT(p->kind)) && !p->in_csg));
         CHECK(v3_is_finite(p->motion));
         CHECK(!p->in_csg || (p->motion.x == 0 && p->motion.y == 0 && p->motion.z == 0));

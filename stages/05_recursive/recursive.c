@@ -16,12 +16,6 @@
 #include "03_phong/phong.h"
 #include "05_recursive/optics.h"
 
-/* Every ray of a tree is counted once, at its depth. */
-static void count_ray(stats *st, int depth)
-{
-    st->rays_by_depth[depth < STATS_MAX_DEPTH ? depth : STATS_MAX_DEPTH]++;
-}
-
 /* The nearest hit along r, told to the observer when it is a miss; eye rays
  * start at the hither distance, secondary rays at their (already offset)
  * origin.  On a miss h->t is INFINITY. */
@@ -60,7 +54,7 @@ static vec3 spawn(const tracer *tr, ray_kind kind, const hit *h, vec3 side, vec3
 {
     ray r = {shadow_origin(h->p, side, tr->shadow.bias), dir, tr->ctx.time};
     st->c[kind == RAY_REFLECT ? ST_REFLECT_RAYS : ST_REFRACT_RAYS]++;
-    count_ray(st, depth);
+    stats_count_ray(st, depth);
     ray_observer *o = tr->ctx.observer;
     if (o && o->ray)
         o->ray(o, kind, r, depth, factor, weight * factor);
@@ -106,7 +100,7 @@ static vec3 trace_ray(const tracer *tr, ray r, int depth, double weight, hit *h,
 
 vec3 trace(const tracer *tr, ray r, int depth, double weight, stats *st)
 {
-    count_ray(st, depth);
+    stats_count_ray(st, depth);
     if (depth == 1)
         st->c[ST_EYE_RAYS]++;
     ray_observer *o = tr->ctx.observer;

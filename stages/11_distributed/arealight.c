@@ -22,11 +22,7 @@
 #include "11_distributed/gloss.h"
 #include "11_distributed/motion.h"
 
-static bool emits(const scene *s, const primitive *p)
-{
-    vec3 e = s->materials[p->material].emit;
-    return e.x > 0 || e.y > 0 || e.z > 0;
-}
+static bool emits(const scene *s, const primitive *p) { return material_emits(&s->materials[p->material]); }
 
 static vec3 vertex(const scene *s, const primitive *p, int k) { return s->verts[p->u.poly.first + k]; }
 

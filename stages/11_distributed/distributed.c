@@ -23,11 +23,6 @@
 #include "05_recursive/optics.h"
 #include "11_distributed/gloss.h"
 
-static void count_ray(stats *st, int depth)
-{
-    st->rays_by_depth[depth < STATS_MAX_DEPTH ? depth : STATS_MAX_DEPTH]++;
-}
-
 /* The glossy bounce a ray leaves from: where, the density its direction
  * was drawn with, and how many light samples lit that point (arealight.h:
  * if the ray meets an area light, it gets the balance heuristic's share). */
@@ -73,7 +68,7 @@ static vec3 shade(const distributed *d, const tracer *tr, ray r, const hit *h, i
 {
     const scene *s = tr->ctx.s;
     const material *m = &s->materials[s->prims[h->prim].material];
-    if (m->emit.x > 0 || m->emit.y > 0 || m->emit.z > 0) {
+    if (material_emits(m)) {
         /* The ray has hit a light source.  After a glossy bounce, the
          * light samples there found this light too: its share. */
         if (!from)
@@ -125,7 +120,7 @@ static vec3 shade(const distributed *d, const tracer *tr, ray r, const hit *h, i
 static vec3 trace_ray(const distributed *d, const tracer *tr, ray r, int depth, double weight, sampler *sm,
                       const bounce *from, stats *st)
 {
-    count_ray(st, depth);
+    stats_count_ray(st, depth);
     if (depth == 1)
         st->c[ST_EYE_RAYS]++;
     hit h;

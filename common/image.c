@@ -94,6 +94,12 @@ static format format_of(const char *path)
     return FORMAT_UNKNOWN;
 }
 
+bool image_has_extension(const char *path, const char *ext)
+{
+    size_t n = strlen(path), k = strlen(ext);
+    return n > k && strcasecmp(path + n - k, ext) == 0;
+}
+
 static int refuse(char *why, size_t len, const char *message)
 {
     snprintf(why, len, "%s", message);

@@ -25,12 +25,16 @@
  *                             whether image_write could write path now: a known
  *                             extension and a writable folder (atomic_check);
  *                             0, or -1 with "path: why" in err
+ *   image_has_extension(path, ext)
+ *                             whether path ends in ext (".pfm"), in any case:
+ *                             how a file's format is chosen
  *   image_to_srgb8(linear)    one channel: clamp to [0, 1], sRGB-encode, round to 0..255
  *   image_from_srgb8(byte)    the inverse (to linear)
  */
 #ifndef RT_IMAGE_H
 #define RT_IMAGE_H
 
+#include <stdbool.h>
 #include <stddef.h>
 
 #include "vec3.h"
@@ -58,6 +62,7 @@ int image_write(const image *img, const char *path, char *err, size_t errlen);
 int image_write_free(image *img, const char *path);
 int image_read(const char *path, image *img, char *err, size_t errlen);
 int image_check_path(const char *path, char *err, size_t errlen);
+bool image_has_extension(const char *path, const char *ext);
 unsigned char image_to_srgb8(float linear);
 float image_from_srgb8(unsigned char v);
 

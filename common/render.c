@@ -17,7 +17,6 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -363,12 +362,6 @@ int render_add_options(cli_option *table, int n, render_cli *rc)
     return n;
 }
 
-static bool has_extension(const char *path, const char *ext)
-{
-    size_t n = strlen(path), k = strlen(ext);
-    return n > k && strcasecmp(path + n - k, ext) == 0;
-}
-
 /* Prints "<program>: <message>" and the hint, as cli_parse does; 2. */
 static int usage_error(const cli_program *program, const char *message)
 {
@@ -381,12 +374,12 @@ int render_apply_options(render_cli *rc, const cli_common *opt, const cli_progra
     char msg[1024], why[768], fallback[256];
     bool adaptive = rc->adaptive_tol > 0;
     /* Usage first: what the options mean together. */
-    if (rc->variance && !has_extension(rc->variance, ".pfm")) {
+    if (rc->variance && !image_has_extension(rc->variance, ".pfm")) {
         snprintf(msg, sizeof msg, "--variance %s: the variance is written as .pfm only (8 bits would round it away)",
                  rc->variance);
         return usage_error(program, msg);
     }
-    if (rc->spp_map && !has_extension(rc->spp_map, ".png") && !has_extension(rc->spp_map, ".pfm")) {
+    if (rc->spp_map && !image_has_extension(rc->spp_map, ".png") && !image_has_extension(rc->spp_map, ".pfm")) {
         snprintf(msg, sizeof msg, "--spp-map %s: expected .png (a picture) or .pfm (the counts)", rc->spp_map);
         return usage_error(program, msg);
     }

@@ -8,7 +8,6 @@
 #include <signal.h>
 #include <stdio.h>
 #include <string.h>
-#include <strings.h>
 
 #include "nff.h"
 #include "scene_gltf.h"
@@ -128,8 +127,7 @@ int stage_save_extra(const cli_program *program, const cli_common *opt, const sc
 /* --spp-map: the picture, or the counts themselves as .pfm. */
 static int write_spp_map(const render_cli *rc, int cap, const render_result *r, char *err, size_t errlen)
 {
-    size_t n = strlen(rc->spp_map);
-    if (n >= 4 && strcasecmp(rc->spp_map + n - 4, ".pfm") == 0)
+    if (image_has_extension(rc->spp_map, ".pfm"))
         return image_write(&r->count, rc->spp_map, err, errlen);
     image map;
     if (render_spp_map(&r->count, rc->min_spp, cap, &map) != 0) {

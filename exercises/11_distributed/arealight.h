@@ -101,6 +101,7 @@
 typedef struct {
     int prim;    /* the emitting primitive */
     double area; /* a polygon's area (a sphere: 0) */
+    vec3 n;      /* a polygon's unit normal, that of its first fan triangle */
 } area_light;
 
 typedef struct {

@@ -59,7 +59,11 @@ static void moving_describe(const void *ctx, ray r, accel_hit *ah)
     const motion_items *m = ctx;
     const accel_items *in = &m->inner->items;
     const primitive *p = prim_of(m, ah->item);
-    vec3 offset = motion_is_moving(p) ? motion_offset(p, r.time) : v3(0, 0, 0);
+    if (!motion_is_moving(p)) {
+        in->describe(in->ctx, r, ah); /* as stage 07 describes it, bit for bit */
+        return;
+    }
+    vec3 offset = motion_offset(p, r.time);
     ray still = r;
     still.o = v3_sub(r.o, offset);
     in->describe(in->ctx, still, ah);

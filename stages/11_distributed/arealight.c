@@ -80,6 +80,7 @@ int area_lights_find(const scene *s, area_lights *out, char *err, size_t errlen)
                 area_lights_free(out);
                 return -1;
             }
+            l.n = v3_normalize(normal);
         }
         out->of_prim[i] = out->n;
         out->l[out->n++] = l;
@@ -216,10 +217,7 @@ double area_light_pdf(const scene *s, const area_lights *al, int prim, vec3 p, d
     double dist = v3_length(to_x);
     if (!(dist > 0))
         return 0;
-    /* The polygon's normal is its first fan triangle's (a convex polygon's
-     * triangles all turn the same way). */
-    vec3 n = v3_normalize(fan_cross(s, pr, 1));
-    return polygon_pdf(l->area, dist, fabs(v3_dot(n, to_x)) / dist);
+    return polygon_pdf(l->area, dist, fabs(v3_dot(l->n, to_x)) / dist);
 }
 
 vec3 area_brdf(const material *m, vec3 n, vec3 wo, vec3 wi, bool specular)

@@ -129,7 +129,7 @@ feedback_for_a_failed_noisy_scene() {
         grep -q '^  worst pixel ([0-9]*,[0-9]*) from the top left, [a-z]*: yours is darker than the reference by [0-9.]* standard errors of the noise$' "$out/lobe.txt" &&
         grep -q '^  a noisy image passes when it is right on average: noise alone does not fail it' "$out/lobe.txt" &&
         grep -q "^  see $g/11_gloss.png (yours) against $g/11_gloss-ref.png and $g/11_gloss-heat.png" "$out/lobe.txt" &&
-        grep -q "^  run it again: $g/bin/11_distributed --spp 64 --seed $seed --variance mine.var.pfm -o mine.pfm scenes/grade/11_gloss.nff" "$out/lobe.txt" &&
+        grep -q "^  run it again: $g/bin/11_distributed --spp 64 --seed $seed -o mine.pfm scenes/grade/11_gloss.nff" "$out/lobe.txt" &&
         grep -q "^  test it: $build/bin/imgztest mine.pfm tests/ref/grade/11_gloss.pfm tests/ref/grade/11_gloss.var.pfm --n 64 --ref-n 16384 --of-mean --zmap z.png$" "$out/lobe.txt" &&
         [ -s "$g/11_gloss.png" ] && [ -s "$g/11_gloss-heat.png" ] && [ -s "$g/11_gloss-ref.png" ] ||
         { echo "  the report lacks a line it should have:"; sed -n '/^What went wrong/,$p' "$out/lobe.txt" | head -n 12; return 1; }
